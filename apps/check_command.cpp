@@ -1,0 +1,21 @@
+// quadra check — placeholder until its issue lands.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "apps/commands.hpp"
+
+namespace quadra::apps {
+
+void add_check_command(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("check", "not implemented yet");
+  cmd->allow_extras();
+  cmd->callback([&action] {
+    action = [] {
+      std::cerr << "quadra check: not implemented yet\n";
+      return 2;
+    };
+  });
+}
+
+}  // namespace quadra::apps

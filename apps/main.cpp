@@ -1,0 +1,31 @@
+// quadra: direct all-quad meshing of polygons and heat conduction on the meshes.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "geometry/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"quadra: direct all-quadrilateral meshing of 2D polygons and heat conduction"};
+  app.require_subcommand(1);
+  quadra::apps::Action action;
+  quadra::apps::add_check_command(app, action);
+  quadra::apps::add_mesh_command(app, action);
+  quadra::apps::add_quality_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return action ? action() : 0;
+  } catch (const quadra::geometry::InputError& e) {
+    std::cerr << "quadra: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "quadra: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,1 @@
+// placeholder: polygon readers land here.

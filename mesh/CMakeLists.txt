@@ -1,0 +1,5 @@
+# quadra_mesh: the DCEL, the direct quad mesher stages, quality, mesh io.
+file(GLOB QUADRA_MESH_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(quadra_mesh STATIC ${QUADRA_MESH_SOURCES})
+target_link_libraries(quadra_mesh PUBLIC quadra_geometry PRIVATE CGAL::CGAL PkgConfig::CAIRO)

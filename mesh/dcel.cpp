@@ -1,0 +1,1 @@
+// placeholder: DCEL implementation lands here.

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Quadra's one entry point for a fresh Debian 12 machine (run as root):
+#   ./setup.sh demo   install what is missing, build, run the main job on data/floorplan.poly.txt
+#   ./setup.sh test   install what is missing, build, run every test through ctest
+# Both are idempotent: packages already present are skipped, and the build is incremental.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+BUILD_DIR=${QUADRA_BUILD_DIR:-build}
+OUT_DIR=${QUADRA_OUT_DIR:-out}
+JOBS=${QUADRA_JOBS:-2}
+
+# Every Debian package the build, the tests and the tools need (see docs/dependencies.md).
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev libboost-graph-dev libeigen3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libmuparser-dev
+  libcairo2-dev libcpp-httplib-dev libsuitesparse-dev libopenblas-dev
+  python3 python3-numpy
+)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if ((${#missing[@]})); then
+    echo "setup: installing ${missing[*]}"
+    local sudo=""
+    [[ $(id -u) -ne 0 ]] && sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {
+  if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
+    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "$@"
+  fi
+  cmake --build "$BUILD_DIR" -j"$JOBS"
+}
+
+run_demo() {
+  mkdir -p "$OUT_DIR"
+  local quadra="$BUILD_DIR/apps/quadra" poly=data/floorplan.poly.txt
+  "$quadra" check "$poly"
+  "$quadra" mesh "$poly" -a 0.02 -o "$OUT_DIR/floorplan.msh" --stats "$OUT_DIR/floorplan.stats.json"
+  "$quadra" mesh "$poly" -a 0.02 -o "$OUT_DIR/floorplan.svg"
+  "$quadra" quality "$OUT_DIR/floorplan.msh"
+  echo
+  echo "outputs in $(realpath "$OUT_DIR"):"
+  ls -1 "$OUT_DIR" | sed 's/^/  /'
+}
+
+run_tests() {
+  ctest --test-dir "$BUILD_DIR" -j"$JOBS" --output-on-failure
+}
+
+case "${1:-}" in
+  demo) install_packages; build; run_demo ;;
+  test) install_packages; build; run_tests ;;
+  *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+esac

@@ -1,0 +1,24 @@
+# Tests mirror the sources: tests/<lib>/<name>_test.cpp. One gtest binary per library.
+include(GoogleTest)
+set(QUADRA_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+set(QUADRA_TEST_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+find_program(QUADRA_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(QUADRA_MESHCHECK ${PROJECT_SOURCE_DIR}/tests/tools/meshcheck.py)
+
+foreach(lib geometry mesh fem apps)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/*_test.cpp)
+  if(srcs)
+    add_executable(${lib}_tests ${srcs})
+    target_link_libraries(${lib}_tests PRIVATE quadra_fem quadra_mesh quadra_geometry GTest::gtest_main
+                          nlohmann_json::nlohmann_json)
+    target_include_directories(${lib}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${lib}_tests PRIVATE
+      QUADRA_TEST_DATA_DIR="${QUADRA_TEST_DATA_DIR}"
+      QUADRA_TEST_SOURCE_DIR="${QUADRA_TEST_SOURCE_DIR}"
+      QUADRA_PYTHON3="${QUADRA_PYTHON3}"
+      QUADRA_MESHCHECK="${QUADRA_MESHCHECK}"
+      QUADRA_EXE="$<TARGET_FILE:quadra>")
+    add_dependencies(${lib}_tests quadra)
+    gtest_discover_tests(${lib}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
