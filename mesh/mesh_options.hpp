@@ -1,0 +1,25 @@
+#pragma once
+// Parameters of the direct quad mesher (DESIGN §4–§7).
+#include <cstdint>
+
+namespace quadra::mesh {
+
+/// Weights of the splitting cost c1·φ + c2·ℓ + c3·σ + c4·β (DESIGN §5): φ angle, ℓ length/a,
+/// σ segment-count misfit, β area balance. Defaults are documented in docs/algorithms.md.
+struct CostWeights {
+  double angle = 1.0;    ///< c1: weight of the angle term φ ∈ [0, 1]
+  double length = 0.25;  ///< c2: weight of the length term ℓ = chord length / a
+  double factor = 0.5;   ///< c3: weight of σ = |len/a − m| (m the parity-correct count)
+  double balance = 0.5;  ///< c4: weight of β = |A1 − A2| / (A1 + A2)
+};
+
+/// Everything the mesher needs besides the polygon.
+struct MeshOptions {
+  double size = 0.0;                       ///< target element size a (polygon units), > 0
+  CostWeights weights;                     ///< splitting cost weights
+  bool smooth = true;                      ///< run validity-guarded smoothing (DESIGN §7)
+  int smoothing_iterations = 20;           ///< sweeps of smoothing
+  std::uint64_t max_elements = 20'000'000;  ///< refuse up front when the estimate exceeds this
+};
+
+}  // namespace quadra::mesh

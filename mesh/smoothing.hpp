@@ -1,0 +1,13 @@
+#pragma once
+// Stage 5: validity-guarded smoothing of interior nodes (DESIGN §7).
+#include "mesh/dcel.hpp"
+
+namespace quadra::mesh {
+
+/// Moves interior nodes only (nodes with no boundary half-edge), each move accepted only if
+/// every incident quad stays strictly convex and its worst scaled Jacobian does not drop below
+/// the old value's; `iterations` sweeps, in node id order (deterministic).
+/// Input/Output: an all-quad dcel; node coordinates change, topology does not.
+void smooth(Dcel& dcel, int iterations);
+
+}  // namespace quadra::mesh

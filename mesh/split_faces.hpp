@@ -1,0 +1,13 @@
+#pragma once
+// Stage 3: splitting convex faces by diagonal, X and Y splitters (DESIGN §6).
+#include "mesh/dcel.hpp"
+#include "mesh/mesh_options.hpp"
+
+namespace quadra::mesh {
+
+/// Splits every convex face that is neither small (<= 10 nodes) nor a structured patch by the
+/// cheapest splitter under the weighted cost, recursively, until each face is small or
+/// structured. Keeps every face even. Input/Output: dcel after decompose_convex.
+void split_faces(Dcel& dcel, const MeshOptions& options);
+
+}  // namespace quadra::mesh
