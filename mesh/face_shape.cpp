@@ -1,0 +1,66 @@
+// The shape of one face: exact turns for decisions, angles for structure and scoring.
+#include "mesh/face_shape.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "geometry/predicates.hpp"
+
+namespace quadra::mesh {
+
+namespace {
+
+/// Interior angle at b of the counter-clockwise chain a -> b -> c, in degrees (0, 360).
+double interior_angle(Point2 a, Point2 b, Point2 c) {
+  const double ux = a.x - b.x, uy = a.y - b.y;  // back to the previous node
+  const double vx = c.x - b.x, vy = c.y - b.y;  // on to the next node
+  // Interior is on the left of a->b->c, i.e. sweeping from (c - b) to (a - b) counter-clockwise.
+  double ang = std::atan2(vx * uy - vy * ux, vx * ux + vy * uy);
+  if (ang < 0) ang += 2 * std::numbers::pi;
+  return ang * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+FaceShape face_shape(const Dcel& dcel, FaceId f) {
+  FaceShape s;
+  s.halfedges = dcel.face_halfedges(f);
+  const std::size_t n = s.halfedges.size();
+  s.points.reserve(n);
+  for (HalfedgeId h : s.halfedges) s.points.push_back(dcel.point(dcel.origin(h)));
+  s.turn.resize(n);
+  s.angle.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 a = s.points[(i + n - 1) % n], b = s.points[i], c = s.points[(i + 1) % n];
+    s.turn[i] = geometry::orientation(a, b, c);
+    s.angle[i] = s.turn[i] == 0 ? 180.0 : interior_angle(a, b, c);
+    if (s.turn[i] > 0 && s.angle[i] < kCornerAngleDegrees) s.corners.push_back(std::uint32_t(i));
+    s.area += 0.5 * (b.x * c.y - c.x * b.y);
+  }
+  return s;
+}
+
+std::vector<std::uint32_t> side_counts(const FaceShape& shape) {
+  std::vector<std::uint32_t> counts;
+  const std::size_t k = shape.corners.size();
+  if (k < 2) return counts;
+  const std::uint32_t n = shape.size();
+  for (std::size_t j = 0; j < k; ++j) {
+    const std::uint32_t a = shape.corners[j], b = shape.corners[(j + 1) % k];
+    counts.push_back((b + n - a) % n == 0 ? n : (b + n - a) % n);
+  }
+  return counts;
+}
+
+bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j) {
+  const std::uint32_t n = shape.size();
+  auto arc_turns = [&](std::uint32_t from, std::uint32_t to) {
+    for (std::uint32_t k = (from + 1) % n; k != to; k = (k + 1) % n)
+      if (shape.turn[k] != 0) return true;
+    return false;
+  };
+  if (i == j || (i + 1) % n == j || (j + 1) % n == i) return false;
+  return arc_turns(i, j) && arc_turns(j, i);
+}
+
+}  // namespace quadra::mesh

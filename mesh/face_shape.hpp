@@ -1,0 +1,38 @@
+#pragma once
+// The shape of one face as the splitters see it: its cycle, exact turns, corners and sides.
+#include <cstdint>
+#include <vector>
+
+#include "mesh/dcel.hpp"
+
+namespace quadra::mesh {
+
+/// Interior angle (degrees) below which a node counts as a corner of a patch; nodes between
+/// this and 180° are "flat-ish" and sit on a side. A structural choice, not a validity test.
+inline constexpr double kCornerAngleDegrees = 155.0;
+
+/// A snapshot of a face's outer cycle with per-node geometry.
+struct FaceShape {
+  std::vector<HalfedgeId> halfedges;  ///< cycle, halfedges[i] leaves node i
+  std::vector<Point2> points;         ///< points[i] = origin of halfedges[i]
+  std::vector<int> turn;              ///< exact orientation(prev, cur, next): +1 convex, 0 flat, -1 reflex
+  std::vector<double> angle;          ///< interior angle at node i, degrees
+  std::vector<std::uint32_t> corners;  ///< indices with angle < kCornerAngleDegrees, ascending
+  double area = 0.0;                  ///< signed area (> 0 for a bounded face)
+
+  /// Number of nodes (= half-edges) of the cycle.
+  [[nodiscard]] std::uint32_t size() const { return std::uint32_t(points.size()); }
+};
+
+/// Reads face f of dcel into a FaceShape; O(size f).
+FaceShape face_shape(const Dcel& dcel, FaceId f);
+
+/// Sub-edge counts of the sides between consecutive corners (side j runs from corners[j] to
+/// corners[j + 1 mod k]); empty when the face has fewer than 2 corners.
+std::vector<std::uint32_t> side_counts(const FaceShape& shape);
+
+/// True if the open chord between nodes i and j of a face with no reflex node lies strictly
+/// inside it: both arcs between i and j contain a node with a strict (exact) turn.
+bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j);
+
+}  // namespace quadra::mesh

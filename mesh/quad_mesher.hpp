@@ -1,0 +1,42 @@
+#pragma once
+// The direct all-quad mesher: the whole pipeline of DESIGN §1 on one polygon.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/polygon.hpp"
+#include "mesh/dcel.hpp"
+#include "mesh/mesh_options.hpp"
+#include "mesh/quad_mesh.hpp"
+
+namespace quadra::mesh {
+
+/// Wall time of each stage, in seconds, in pipeline order.
+struct StageTimes {
+  std::vector<std::pair<std::string, double>> stages;  ///< (stage name, seconds)
+  /// Sum of all stages.
+  [[nodiscard]] double total() const;
+};
+
+/// What mesh_polygon returns: the finished mesh and how long each stage took.
+struct MeshResult {
+  QuadMesh mesh;     ///< all quads, CCW, boundary tagged by input edge
+  StageTimes times;  ///< per-stage seconds
+};
+
+/// Expected number of quads for size a: about area / a² (used to refuse oversized requests).
+/// Inputs: validated polygon, a > 0 (polygon units). Output: estimate (may exceed 2^53).
+double estimate_quads(const geometry::Polygon& polygon, double a);
+
+/// Meshes a validated polygon with element size options.size: subdivide_boundary,
+/// decompose_convex, split_faces, fill_face on every face, smooth. Throws geometry::InputError
+/// for an unusable size (NaN, <= 0, larger than the polygon, or an estimate above
+/// options.max_elements) and std::logic_error if a stage breaks its contract (a bug).
+MeshResult mesh_polygon(const geometry::Polygon& polygon, const MeshOptions& options);
+
+/// The same pipeline, stopping before export: the finished DCEL (for tests and tools).
+Dcel mesh_polygon_dcel(const geometry::Polygon& polygon, const MeshOptions& options,
+                       StageTimes* times = nullptr);
+
+}  // namespace quadra::mesh

@@ -1,0 +1,287 @@
+// Stage 3: convex faces split by diagonal and Y splitters under the weighted cost (DESIGN §6).
+//
+// A face is left alone when it is small (<= 10 nodes, templates take it) or a structured patch
+// (4 corners, matching opposite counts: a grid fills it). A triangle-like face whose side counts
+// satisfy the triangle inequality gets a Y splitter (three structured patches around a centre);
+// otherwise the cheapest diagonal splitter among rays from corners and sampled nodes is applied.
+#include "mesh/split_faces.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "geometry/predicates.hpp"
+#include "mesh/chord.hpp"
+#include "mesh/face_fill.hpp"
+#include "mesh/face_shape.hpp"
+
+namespace quadra::mesh {
+
+namespace {
+
+constexpr std::uint32_t kTemplateLimit = 10;  // faces this small go to the templates
+constexpr std::uint32_t kSampleCount = 24;    // sampled chord starts besides the corners
+constexpr double kStructuredBonus = 0.5;      // cost credit per structured piece a split yields
+
+/// A diagonal splitter: chord from node i to node j with m segments, and its cost.
+struct Candidate {
+  std::uint32_t i = 0, j = 0, m = 1;
+  double cost = 0.0;
+};
+
+double dot(Point2 u, Point2 v) { return u.x * v.x + u.y * v.y; }
+double norm(Point2 u) { return std::hypot(u.x, u.y); }
+Point2 sub(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
+
+/// Unsigned angle between vectors u and v, degrees in [0, 180].
+double angle_between(Point2 u, Point2 v) {
+  const double c = dot(u, v) / (norm(u) * norm(v));
+  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+/// Prefix sums of the shoelace terms along the cycle, for O(1) piece areas.
+std::vector<double> shoelace_prefix(const FaceShape& s) {
+  std::vector<double> p(s.size() + 1, 0.0);
+  for (std::uint32_t k = 0; k < s.size(); ++k) {
+    const Point2 a = s.points[k], b = s.points[(k + 1) % s.size()];
+    p[k + 1] = p[k] + (a.x * b.y - b.x * a.y);
+  }
+  return p;
+}
+
+/// Area of the piece i -> ... -> j closed by the chord j -> i.
+double piece_area(const FaceShape& s, const std::vector<double>& prefix, std::uint32_t i,
+                  std::uint32_t j) {
+  const double along = j >= i ? prefix[j] - prefix[i] : prefix[s.size()] - prefix[i] + prefix[j];
+  const Point2 a = s.points[j], b = s.points[i];
+  return 0.5 * (along + (a.x * b.y - b.x * a.y));
+}
+
+/// φ: (90° − smallest of the four angles the chord makes with the incident edges)₊ / 90°.
+double angle_term(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
+  const std::uint32_t n = s.size();
+  double smallest = 180.0;
+  for (auto [u, v] : {std::pair{i, j}, std::pair{j, i}}) {
+    const Point2 chord = sub(s.points[v], s.points[u]);
+    smallest = std::min(smallest, angle_between(chord, sub(s.points[(u + 1) % n], s.points[u])));
+    smallest = std::min(smallest, angle_between(chord, sub(s.points[(u + n - 1) % n], s.points[u])));
+  }
+  return std::max(0.0, 90.0 - smallest) / 90.0;
+}
+
+/// Angle at node u of the piece that continues from u along the cycle towards u+1 and is
+/// closed by the chord u -> w (the piece lies left of w -> u -> u+1).
+double piece_angle(const FaceShape& s, std::uint32_t u, std::uint32_t w) {
+  const Point2 next = s.points[(u + 1) % s.size()];
+  return angle_between(sub(s.points[w], s.points[u]), sub(next, s.points[u]));
+}
+
+/// True if the piece i .. j (along the cycle) closed by a chord of m segments would be a
+/// structured patch: exactly four corners and equal opposite sub-edge counts.
+bool piece_is_structured(const FaceShape& s, std::uint32_t i, std::uint32_t j, std::uint32_t m) {
+  const std::uint32_t n = s.size();
+  // Corners of the piece as cycle positions 0..len (0 = i, len = j, then the chord back to i).
+  std::vector<std::uint32_t> pos;  // positions along the piece boundary, in sub-edges
+  const std::uint32_t len = (j + n - i) % n;
+  // Angle at i inside this piece: between the chord (i -> j) and the edge i -> i+1.
+  if (piece_angle(s, i, j) < kCornerAngleDegrees) pos.push_back(0);
+  for (std::uint32_t k = 1; k < len; ++k) {
+    const std::uint32_t node = (i + k) % n;
+    if (s.turn[node] > 0 && s.angle[node] < kCornerAngleDegrees) pos.push_back(k);
+  }
+  // Angle at j inside this piece: between the edge j -> j-1 and the chord j -> i.
+  const Point2 back = s.points[(j + n - 1) % n];
+  if (angle_between(sub(back, s.points[j]), sub(s.points[i], s.points[j])) < kCornerAngleDegrees)
+    pos.push_back(len);
+  if (pos.size() != 4) return false;
+  const std::uint32_t total = len + m;
+  std::array<std::uint32_t, 4> side{};
+  for (int q = 0; q < 4; ++q) side[q] = (q < 3 ? pos[q + 1] : total + pos[0]) - pos[q];
+  return side[0] == side[2] && side[1] == side[3];
+}
+
+/// First boundary node hit by the ray from node i in direction d (doubles: a construction).
+std::optional<std::uint32_t> ray_target(const FaceShape& s, std::uint32_t i, Point2 d) {
+  const std::uint32_t n = s.size();
+  const Point2 o = s.points[i];
+  double best_t = INFINITY;
+  std::optional<std::uint32_t> best;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t k1 = (k + 1) % n;
+    if (k == i || k1 == i) continue;
+    const Point2 a = s.points[k], b = s.points[k1];
+    const Point2 e = sub(b, a);
+    const double den = d.x * e.y - d.y * e.x;
+    if (den == 0.0) continue;
+    const Point2 ao = sub(a, o);
+    const double t = (ao.x * e.y - ao.y * e.x) / den;  // along the ray
+    const double u = (ao.x * d.y - ao.y * d.x) / den;  // along the edge
+    if (t <= 0.0 || u < 0.0 || u > 1.0 || t >= best_t) continue;
+    best_t = t;
+    best = u < 0.5 ? k : k1;
+  }
+  return best;
+}
+
+/// Inward directions worth casting from node i: the bisector at a corner and the normals of
+/// its incident sides.
+std::vector<Point2> cast_directions(const FaceShape& s, std::uint32_t i) {
+  const std::uint32_t n = s.size();
+  const Point2 p = s.points[i];
+  const Point2 to_next = sub(s.points[(i + 1) % n], p), to_prev = sub(s.points[(i + n - 1) % n], p);
+  const Point2 un = {to_next.x / norm(to_next), to_next.y / norm(to_next)};
+  const Point2 up = {to_prev.x / norm(to_prev), to_prev.y / norm(to_prev)};
+  std::vector<Point2> dirs{{-un.y, un.x}, {up.y, -up.x}};  // left normals of both sides
+  if (s.turn[i] > 0) dirs.push_back({un.x + up.x, un.y + up.y});
+  return dirs;
+}
+
+/// Scores the chord i -> j with the parity-correct count m; adds the structured-piece credit.
+Candidate score(const FaceShape& s, const std::vector<double>& prefix, std::uint32_t i,
+                std::uint32_t j, std::uint32_t m, double a, const CostWeights& w) {
+  const double len = norm(sub(s.points[j], s.points[i]));
+  const double a1 = piece_area(s, prefix, i, j), a2 = s.area - a1;
+  const double phi = angle_term(s, i, j);
+  const double ell = len / std::sqrt(std::max(s.area, 1e-300));  // scale-free within a face
+  const double sigma = std::abs(len / a - double(m));
+  const double beta = std::abs(a1 - a2) / std::max(a1 + a2, 1e-300);
+  double cost = w.angle * phi + w.length * ell + w.factor * sigma + w.balance * beta;
+  if (piece_is_structured(s, i, j, m)) cost -= kStructuredBonus;
+  if (piece_is_structured(s, j, i, m)) cost -= kStructuredBonus;
+  return {i, j, m, cost};
+}
+
+/// The cheapest valid diagonal splitter of a convex face, if any.
+std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostWeights& w) {
+  const std::uint32_t n = s.size();
+  const auto prefix = shoelace_prefix(s);
+  std::vector<std::uint32_t> starts = s.corners;
+  const std::uint32_t step = std::max<std::uint32_t>(1, n / kSampleCount);
+  for (std::uint32_t i = 0; i < n; i += step) starts.push_back(i);
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+
+  std::optional<Candidate> best;
+  auto consider = [&](std::uint32_t i, std::uint32_t j) {
+    if (!chord_is_interior(s, i, j)) return;
+    const std::uint32_t n1 = (j + n - i) % n;
+    const double len = norm(sub(s.points[j], s.points[i]));
+    const std::uint32_t m0 = parity_chord_count(len, a, n1);
+    for (std::uint32_t m : {m0, m0 + 2, m0 > 2 ? m0 - 2 : m0}) {
+      // Both pieces must be strictly smaller than the face, so the recursion ends.
+      if (m >= n1 || m >= n - n1) continue;
+      const Candidate c = score(s, prefix, i, j, m, a, w);
+      const bool better = !best || c.cost < best->cost ||
+                          (c.cost == best->cost && std::pair{c.i, c.j} < std::pair{best->i, best->j});
+      if (better) best = c;
+    }
+  };
+  for (std::uint32_t i : starts) {
+    for (Point2 d : cast_directions(s, i)) {
+      const auto hit = ray_target(s, i, d);
+      if (!hit) continue;
+      for (std::uint32_t dj : {0u, 1u, n - 1}) consider(i, (*hit + dj) % n);
+    }
+  }
+  return best;
+}
+
+/// Centre node and spoke targets of a Y splitter for a triangle-like face, if its side counts
+/// allow three structured patches (x_j >= 1 for the split of every side).
+struct YSplit {
+  std::array<std::uint32_t, 3> foot{};    ///< node index on side j where spoke j ends
+  std::array<std::uint32_t, 3> spoke{};   ///< segment count of spoke j
+  Point2 centre;                          ///< the interior node
+};
+
+std::optional<YSplit> y_splitter(const FaceShape& s, double a) {
+  if (s.corners.size() != 3) return std::nullopt;
+  const auto n = side_counts(s);
+  const long sum = long(n[0]) + n[1] + n[2];
+  if (sum % 2 != 0) return std::nullopt;
+  std::array<long, 3> x{(long(n[0]) + n[1] - n[2]) / 2, (long(n[1]) + n[2] - n[0]) / 2,
+                        (long(n[2]) + n[0] - n[1]) / 2};
+  if (*std::min_element(x.begin(), x.end()) < 1) return std::nullopt;
+  YSplit y;
+  const std::uint32_t size = s.size();
+  for (int j = 0; j < 3; ++j) y.foot[j] = (s.corners[j] + std::uint32_t(x[j])) % size;
+  for (int j = 0; j < 3; ++j) y.spoke[j] = std::uint32_t(x[(j + 1) % 3]);
+  const Point2 m0 = s.points[y.foot[0]], m1 = s.points[y.foot[1]], m2 = s.points[y.foot[2]];
+  y.centre = {(m0.x + m1.x + m2.x) / 3.0, (m0.y + m1.y + m2.y) / 3.0};
+  // The patches are convex only if the centre is strictly inside the feet's triangle.
+  using geometry::orientation;
+  if (orientation(m0, m1, y.centre) <= 0 || orientation(m1, m2, y.centre) <= 0 ||
+      orientation(m2, m0, y.centre) <= 0)
+    return std::nullopt;
+  // Spoke counts far from the spokes' lengths would give badly stretched grids.
+  for (int j = 0; j < 3; ++j) {
+    const double ratio = norm(sub(s.points[y.foot[j]], y.centre)) / (a * y.spoke[j]);
+    if (ratio < 0.5 || ratio > 2.0) return std::nullopt;
+  }
+  return y;
+}
+
+/// Applies a Y splitter: chord foot0 -> foot1 bent through the centre, then the third spoke.
+/// Returns the three faces.
+std::array<FaceId, 3> apply_y(Dcel& dcel, FaceId f, const FaceShape& s, const YSplit& y) {
+  const HalfedgeId h0 = s.halfedges[y.foot[0]], h1 = s.halfedges[y.foot[1]];
+  const HalfedgeId h2 = s.halfedges[y.foot[2]];
+  // Chord from foot0 to foot1 (one segment), then bend it at the centre.
+  const FaceId g = dcel.split_face(f, h0, h1);
+  // The new face g holds the half-edge foot0 -> foot1 followed by h1 ... ; find it.
+  HalfedgeId chord = dcel.prev(h1);
+  const HalfedgeId second = dcel.split_edge(chord, y.centre);  // centre -> foot1
+  // foot2 lies on f's side (the cycle h0 ... prev(h1) stays with ... ) — locate the face of h2.
+  const FaceId f2 = dcel.face_of(h2);
+  // The half-edge leaving the centre inside f2.
+  HalfedgeId from_centre = dcel.face_of(second) == f2 ? second : dcel.twin(chord);
+  const FaceId g2 = dcel.split_face(f2, from_centre, h2);
+  // Subdivide the three spokes: centre -> foot1, centre -> foot0, centre -> foot2.
+  auto subdivide = [&](HalfedgeId h, std::uint32_t m) {
+    const Point2 p = dcel.point(dcel.origin(h)), q = dcel.point(dcel.target(h));
+    for (std::uint32_t k = m - 1; k >= 1; --k) {
+      const double t = double(k) / double(m);
+      dcel.split_edge(h, {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+    }
+  };
+  const NodeId centre = dcel.origin(second);
+  // Find the spoke half-edges leaving the centre towards each foot.
+  HalfedgeId to_foot[3];
+  dcel.for_each_outgoing(centre, [&](HalfedgeId h) {
+    const NodeId t = dcel.target(h);
+    for (int j = 0; j < 3; ++j)
+      if (t == dcel.origin(s.halfedges[y.foot[j]])) to_foot[j] = h;
+  });
+  for (int j = 0; j < 3; ++j) subdivide(to_foot[j], y.spoke[j]);
+  return {f, g, g2};
+}
+
+}  // namespace
+
+void split_faces(Dcel& dcel, const MeshOptions& options) {
+  std::vector<FaceId> work;
+  for (std::uint32_t k = 0; k < dcel.face_capacity(); ++k)
+    if (!dcel.is_removed(FaceId(k))) work.push_back(FaceId(k));
+  // Depth-first in a fixed order: deterministic.
+  std::reverse(work.begin(), work.end());
+  while (!work.empty()) {
+    const FaceId f = work.back();
+    work.pop_back();
+    if (dcel.face_size(f) <= kTemplateLimit || is_structured_patch(dcel, f)) continue;
+    const FaceShape s = face_shape(dcel, f);
+    if (const auto y = y_splitter(s, options.size)) {
+      for (FaceId g : apply_y(dcel, f, s, *y)) work.push_back(g);
+      continue;
+    }
+    const auto c = best_diagonal(s, options.size, options.weights);
+    if (!c) continue;  // fill_face's fallback handles any convex face
+    const FaceId g = add_chord(dcel, f, s.halfedges[c->i], s.halfedges[c->j], c->m);
+    work.push_back(g);
+    work.push_back(f);
+  }
+}
+
+}  // namespace quadra::mesh
