@@ -1,6 +1,7 @@
 #pragma once
 // The direct all-quad mesher: the whole pipeline of DESIGN §1 on one polygon.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,9 @@ struct MeshResult {
   StageTimes times;  ///< per-stage seconds
 };
 
+/// Called when a stage starts (stage name), e.g. to show progress on a terminal.
+using StageCallback = std::function<void(const std::string&)>;
+
 /// Expected number of quads for size a: about area / a² (used to refuse oversized requests).
 /// Inputs: validated polygon, a > 0 (polygon units). Output: estimate (may exceed 2^53).
 double estimate_quads(const geometry::Polygon& polygon, double a);
@@ -33,10 +37,11 @@ double estimate_quads(const geometry::Polygon& polygon, double a);
 /// decompose_convex, split_faces, fill_face on every face, smooth. Throws geometry::InputError
 /// for an unusable size (NaN, <= 0, larger than the polygon, or an estimate above
 /// options.max_elements) and std::logic_error if a stage breaks its contract (a bug).
-MeshResult mesh_polygon(const geometry::Polygon& polygon, const MeshOptions& options);
+MeshResult mesh_polygon(const geometry::Polygon& polygon, const MeshOptions& options,
+                        const StageCallback& on_stage = {});
 
 /// The same pipeline, stopping before export: the finished DCEL (for tests and tools).
 Dcel mesh_polygon_dcel(const geometry::Polygon& polygon, const MeshOptions& options,
-                       StageTimes* times = nullptr);
+                       StageTimes* times = nullptr, const StageCallback& on_stage = {});
 
 }  // namespace quadra::mesh
