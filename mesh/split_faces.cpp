@@ -17,6 +17,7 @@
 #include "mesh/chord.hpp"
 #include "mesh/face_fill.hpp"
 #include "mesh/face_shape.hpp"
+#include "mesh/splitting_cost.hpp"
 
 namespace quadra::mesh {
 
@@ -60,16 +61,10 @@ double piece_area(const FaceShape& s, const std::vector<double>& prefix, std::ui
   return 0.5 * (along + (a.x * b.y - b.x * a.y));
 }
 
-/// φ: (90° − smallest of the four angles the chord makes with the incident edges)₊ / 90°.
-double angle_term(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
+/// The corner of the face at node u, for the shared cost terms.
+Corner corner_at(const FaceShape& s, std::uint32_t u) {
   const std::uint32_t n = s.size();
-  double smallest = 180.0;
-  for (auto [u, v] : {std::pair{i, j}, std::pair{j, i}}) {
-    const Point2 chord = sub(s.points[v], s.points[u]);
-    smallest = std::min(smallest, angle_between(chord, sub(s.points[(u + 1) % n], s.points[u])));
-    smallest = std::min(smallest, angle_between(chord, sub(s.points[(u + n - 1) % n], s.points[u])));
-  }
-  return std::max(0.0, 90.0 - smallest) / 90.0;
+  return {s.points[(u + n - 1) % n], s.points[u], s.points[(u + 1) % n]};
 }
 
 /// Angle at node u of the piece that continues from u along the cycle towards u+1 and is
@@ -144,11 +139,12 @@ Candidate score(const FaceShape& s, const std::vector<double>& prefix, std::uint
                 std::uint32_t j, std::uint32_t m, double a, const CostWeights& w) {
   const double len = norm(sub(s.points[j], s.points[i]));
   const double a1 = piece_area(s, prefix, i, j), a2 = s.area - a1;
-  const double phi = angle_term(s, i, j);
-  const double ell = len / std::sqrt(std::max(s.area, 1e-300));  // scale-free within a face
-  const double sigma = std::abs(len / a - double(m));
-  const double beta = std::abs(a1 - a2) / std::max(a1 + a2, 1e-300);
-  double cost = w.angle * phi + w.length * ell + w.factor * sigma + w.balance * beta;
+  CostTerms t;
+  t.phi = angle_term(corner_at(s, i), corner_at(s, j));
+  t.ell = len / std::sqrt(std::max(s.area, 1e-300));  // scale-free within a face
+  t.sigma = factor_term(len, a, m);
+  t.beta = balance_term(a1, a2);
+  double cost = weighted_cost(t, w);
   if (piece_is_structured(s, i, j, m)) cost -= kStructuredBonus;
   if (piece_is_structured(s, j, i, m)) cost -= kStructuredBonus;
   return {i, j, m, cost};
