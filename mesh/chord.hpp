@@ -6,6 +6,23 @@
 
 namespace quadra::mesh {
 
+/// Name of the Dcel half-edge attribute (uint32) naming the straight construction line a
+/// half-edge lies on: an input side (consecutive input edges through an exactly flat vertex
+/// share one) or a chord; kNoTag if none. Steiner nodes are placed on such lines in doubles,
+/// so they are flat only up to rounding; a corner whose two half-edges carry the same line id
+/// is flat by construction (see is_reflex_corner in convex_decomposition.hpp).
+inline constexpr const char* kLineAttribute = "line";
+
+/// Line id given to a chord whose first piece is the half-edge h (unique while h lives).
+[[nodiscard]] inline std::uint32_t chord_line_id(HalfedgeId h) {
+  return 0x80000000u | (h.idx() >> 1);
+}
+
+/// Splits the straight edge of h into m equal pieces (m − 1 new nodes, evenly spaced from
+/// origin(h)) and gives all pieces, both sides, the line id chord_line_id(h). Returns the
+/// last piece (the one ending at the old target(h)); h stays the first piece. O(m).
+HalfedgeId subdivide_chord_edge(Dcel& dcel, HalfedgeId h, std::uint32_t m);
+
 /// Parity-correct segment count of a chord of the given length: the count m >= 1 nearest
 /// length / a with m ≡ n1 (mod 2), where n1 is the number of sub-edges the chord leaves on
 /// one side of the face (DESIGN §4). Inputs: length, a > 0 in polygon units; n1 >= 1.

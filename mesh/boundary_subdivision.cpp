@@ -1,0 +1,142 @@
+// Stage 1: boundary subdivision with even parity (DESIGN §4).
+#include "mesh/boundary_subdivision.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "geometry/predicates.hpp"
+#include "mesh/chord.hpp"
+
+namespace quadra::mesh {
+namespace {
+
+using geometry::Ring;
+
+/// The rings in mesher order: 0 = outer, h + 1 = hole h.
+std::vector<const Ring*> rings_of(const geometry::Polygon& polygon) {
+  std::vector<const Ring*> rings{&polygon.outer};
+  for (const Ring& h : polygon.holes) rings.push_back(&h);
+  return rings;
+}
+
+double edge_length(const Ring& ring, std::size_t i) {
+  const Point2 p = ring.points[i];
+  const Point2 q = ring.points[(i + 1) % ring.points.size()];
+  return std::hypot(q.x - p.x, q.y - p.y);
+}
+
+/// Plain count of an ordinary edge: max(1, round(L/a)).
+std::uint32_t ordinary_count(double length, double a) {
+  return std::uint32_t(std::max(1.0, std::round(length / a)));
+}
+
+/// Line ids of a ring's edges: consecutive edges through an exactly flat input vertex share one
+/// id (one straight side), so the sub-nodes and that vertex count as flat by construction.
+std::vector<std::uint32_t> ring_line_ids(const Ring& ring, std::uint32_t base) {
+  const std::size_t n = ring.points.size();
+  auto flat = [&](std::size_t i) {  // vertex i, between edge i-1 and edge i
+    const Point2 a = ring.points[(i + n - 1) % n], v = ring.points[i], b = ring.points[(i + 1) % n];
+    return geometry::orientation(a, v, b) == 0 &&
+           geometry::collinear_are_ordered_along_line(a, v, b);
+  };
+  std::size_t start = 0;
+  while (start < n && flat(start)) ++start;  // a valid ring has a non-flat vertex
+  std::vector<std::uint32_t> ids(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = (start + k) % n;
+    ids[i] = (k > 0 && flat(i)) ? ids[(i + n - 1) % n] : base + std::uint32_t(i);
+  }
+  return ids;
+}
+
+}  // namespace
+
+BoundaryCounts subdivide_boundary(const geometry::Polygon& polygon, double a) {
+  if (!(a > 0.0) || !std::isfinite(a))
+    throw std::invalid_argument("subdivide_boundary: a must be > 0");
+  const auto rings = rings_of(polygon);
+  BoundaryCounts out;
+  out.counts.resize(rings.size());
+  // The longest edge over all rings; strict > keeps the lowest ring and edge index on ties.
+  std::size_t long_ring = 0, long_edge = 0;
+  double long_len = -1.0;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const std::size_t n = rings[r]->points.size();
+    out.counts[r].resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double len = edge_length(*rings[r], i);
+      out.counts[r][i] = ordinary_count(len, a);
+      if (len > long_len) long_len = len, long_ring = r, long_edge = i;
+    }
+  }
+  std::uint64_t ordinary = 0;
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    for (std::size_t i = 0; i < out.counts[r].size(); ++i)
+      if (r != long_ring || i != long_edge) ordinary += out.counts[r][i];
+  // The count nearest L/a of the parity that makes the total even (ties: the larger count).
+  out.counts[long_ring][long_edge] = parity_chord_count(long_len, a, ordinary % 2 == 1 ? 1u : 2u);
+  out.total = ordinary + out.counts[long_ring][long_edge];
+  return out;
+}
+
+Dcel make_boundary_dcel(const geometry::Polygon& polygon, const BoundaryCounts& counts) {
+  const auto rings = rings_of(polygon);
+  if (counts.counts.size() != rings.size())
+    throw std::invalid_argument("make_boundary_dcel: ring count mismatch");
+  std::vector<std::vector<Point2>> pts(rings.size());
+  std::vector<std::vector<std::uint32_t>> tags(rings.size());
+  // Per subdivided point: (ring, input vertex or kNoTag, line id of the sub-edge it starts).
+  struct PointInfo {
+    std::uint32_t ring, input_vertex, line;
+  };
+  std::map<std::pair<double, double>, PointInfo> info;
+  std::uint32_t line_base = 0;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const Ring& ring = *rings[r];
+    const std::size_t n = ring.points.size();
+    if (counts.counts[r].size() != n)
+      throw std::invalid_argument("make_boundary_dcel: edge count mismatch");
+    const auto lines = ring_line_ids(ring, line_base);
+    line_base += std::uint32_t(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 p = ring.points[i], q = ring.points[(i + 1) % n];
+      const std::uint32_t m = counts.counts[r][i];
+      for (std::uint32_t k = 0; k < m; ++k) {
+        const double t = double(k) / m;
+        const Point2 s = k == 0 ? p : Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+        pts[r].push_back(s);
+        tags[r].push_back(ring.source_edge.empty() ? kNoTag : ring.source_edge[i]);
+        const auto [it, fresh] =
+            info.emplace(std::make_pair(s.x, s.y),
+                         PointInfo{std::uint32_t(r), k == 0 ? std::uint32_t(i) : kNoTag, lines[i]});
+        if (!fresh) throw std::invalid_argument("make_boundary_dcel: two boundary nodes coincide");
+      }
+    }
+  }
+  Dcel dcel = Dcel::from_rings(pts, tags);
+  auto ring_attr = dcel.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
+  auto line_attr = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  auto input_attr = dcel.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
+  for (std::uint32_t v = 0; v < dcel.node_capacity(); ++v) {
+    const NodeId n{v};
+    if (dcel.is_removed(n)) continue;
+    const Point2 p = dcel.point(n);
+    input_attr[n] = info.at({p.x, p.y}).input_vertex;
+  }
+  // Every half-edge is a boundary half-edge here; the one with the domain on its left starts the
+  // sub-edge whose info its origin holds, and its twin gets the same ring and line.
+  for (std::uint32_t h = 0; h < dcel.halfedge_capacity(); ++h) {
+    const HalfedgeId he{h};
+    if (dcel.is_removed(he) || dcel.face_of(he) == kOuter) continue;
+    const Point2 p = dcel.point(dcel.origin(he));
+    const PointInfo& pi = info.at({p.x, p.y});
+    ring_attr[he] = ring_attr[dcel.twin(he)] = pi.ring;
+    line_attr[he] = line_attr[dcel.twin(he)] = pi.line;
+  }
+  return dcel;
+}
+
+}  // namespace quadra::mesh

@@ -1,0 +1,52 @@
+// Chords: the edges that the decomposition and the splitters add, subdivided with parity.
+#include "mesh/chord.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace quadra::mesh {
+
+std::uint32_t parity_chord_count(double length, double a, std::uint32_t n1) {
+  if (!(a > 0.0)) throw std::invalid_argument("parity_chord_count: a must be > 0");
+  const double r = length / a;
+  const std::uint32_t first = n1 % 2 == 1 ? 1u : 2u;
+  if (!(r > first)) return first;
+  // The two counts of the right parity around r; a tie goes to the larger one (finer).
+  auto lo = std::uint32_t(std::floor(r));
+  if (lo % 2 != first % 2) --lo;
+  const std::uint32_t hi = lo + 2;
+  return (r - lo) < (hi - r) ? lo : hi;
+}
+
+HalfedgeId subdivide_chord_edge(Dcel& dcel, HalfedgeId h, std::uint32_t m) {
+  if (m == 0) throw std::invalid_argument("subdivide_chord_edge: m must be >= 1");
+  auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  // Set before splitting: split_edge copies the attributes onto the new pieces.
+  line[h] = line[dcel.twin(h)] = chord_line_id(h);
+  const Point2 p = dcel.point(dcel.origin(h));
+  const Point2 q = dcel.point(dcel.target(h));
+  HalfedgeId last = h;
+  for (std::uint32_t k = 1; k < m; ++k) {
+    const double t = double(k) / m;
+    last = dcel.split_edge(last, Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+  }
+  return last;
+}
+
+FaceId add_chord(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej, std::uint32_t m) {
+  const FaceId g = dcel.split_face(f, ei, ej);
+  // The new half-edge origin(ei) -> origin(ej) now precedes ej in the new face.
+  subdivide_chord_edge(dcel, dcel.prev(ej), m);
+  return g;
+}
+
+std::uint32_t cycle_distance(const Dcel& dcel, HalfedgeId ei, HalfedgeId ej) {
+  std::uint32_t n = 0;
+  for (HalfedgeId h = ei; h != ej; h = dcel.next(h)) {
+    ++n;
+    if (n > dcel.halfedge_capacity()) throw std::logic_error("cycle_distance: not on one cycle");
+  }
+  return n;
+}
+
+}  // namespace quadra::mesh

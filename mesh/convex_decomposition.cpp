@@ -1,0 +1,457 @@
+// Stage 2: holes joined and reflex vertices resolved by chords (DESIGN §5).
+//
+// Candidates for a reflex corner: corners of the same face at the k nearest nodes (rtree), plus
+// one Steiner target where the bisector ray of the reflex angle first hits an edge (that
+// sub-edge is then split into three, so both faces beside it gain 2 half-edges and stay even).
+// Every candidate is validated by exact predicates (wedges at both ends, no edge touched);
+// the cheapest under c1·φ + c2·ℓ + c3·σ + c4·β wins. Parity needs n1 mod 2, read in O(1)
+// from a per-half-edge label (position along its face cycle mod 2) that chords never force to
+// renumber: a cycle is even, so labels alternate consistently around every face.
+#include "mesh/convex_decomposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "geometry/predicates.hpp"
+#include "mesh/chord.hpp"
+#include "mesh/splitting_cost.hpp"
+#include "mesh/visibility.hpp"
+
+namespace quadra::mesh {
+namespace {
+
+/// Nodes asked from the rtree per reflex corner at first (doubled when none is valid).
+constexpr std::uint32_t kNearest = 24;
+/// Cost bonus of a chord that also resolves a reflex corner at its other end (one chord for two).
+constexpr double kReflexPairBonus = 0.5;
+/// Cost penalty of the ray candidate: it adds two Steiner nodes on the boundary of two faces.
+constexpr double kSteinerPenalty = 0.1;
+/// The β walk gives up after this many half-edges per side; β is then taken as 0 (both pieces
+/// are large), which keeps each candidate O(1).
+constexpr std::uint32_t kAreaWalkCap = 64;
+/// The ray target is kept in [kRayClamp, 1 − kRayClamp] of the hit sub-edge, so the three new
+/// pieces are not slivers.
+constexpr double kRayClamp = 0.25;
+
+double cross(Point2 p, Point2 q) { return p.x * q.y - p.y * q.x; }
+double dist(Point2 p, Point2 q) { return std::hypot(q.x - p.x, q.y - p.y); }
+Point2 lerp(Point2 p, Point2 q, double t) { return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; }
+
+/// One candidate chord end for a reflex corner.
+struct Candidate {
+  double cost = std::numeric_limits<double>::infinity();
+  HalfedgeId target;    ///< corner at the other end, or (ray) the hit half-edge in the face
+  bool ray = false;     ///< target is a Steiner point on `target`'s sub-edge
+  double s = 0.0;       ///< ray: parameter of the Steiner point along the hit half-edge
+  std::uint32_t m = 1;  ///< parity-correct segment count
+  [[nodiscard]] bool found() const { return target.valid(); }
+};
+
+/// The post-split geometry of a ray candidate: the Steiner point, the extra node, the corner.
+struct RaySplit {
+  Point2 at, extra;     ///< Steiner target and the second new node
+  Corner corner;        ///< corner at `at` in the face after the split
+  Point2 far_a, far_b;  ///< the new piece not incident to `at`
+  bool extra_before;    ///< the extra node lies between origin and `at`
+};
+
+class Decomposer {
+ public:
+  Decomposer(Dcel& d, const MeshOptions& o)
+      : d_(d),
+        opt_(o),
+        a_(o.size),
+        line_(d.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag)),
+        edges_(d),
+        nodes_(d) {
+    if (!(a_ > 0.0)) throw std::invalid_argument("decompose_convex: options.size must be > 0");
+    double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+    for (std::uint32_t v = 0; v < d.node_capacity(); ++v) {
+      const Point2 p = d.point(NodeId{v});
+      lo_x = std::min(lo_x, p.x), lo_y = std::min(lo_y, p.y);
+      hi_x = std::max(hi_x, p.x), hi_y = std::max(hi_y, p.y);
+    }
+    diag_ = 2.0 * std::hypot(hi_x - lo_x, hi_y - lo_y) + 1.0;
+  }
+
+  void run() {
+    for (std::uint32_t f = 0; f < d_.face_capacity(); ++f)
+      if (!d_.is_removed(FaceId{f}) && !d_.face(FaceId{f}).inner.empty()) join_holes(FaceId{f});
+    label_faces();
+    // Fixed order: node ids; new nodes are appended, so they are visited too.
+    for (std::uint32_t v = 0; v < d_.node_capacity(); ++v) {
+      for (std::uint32_t guard = 0;; ++guard) {
+        const HalfedgeId c = reflex_corner_at(NodeId{v});
+        if (!c.valid()) break;
+        if (guard > 64) fail(NodeId{v}, "reflex corner keeps reappearing");
+        resolve(c);
+      }
+    }
+  }
+
+ private:
+  // ---- shared helpers ----------------------------------------------------------------------
+  [[nodiscard]] bool reflex(HalfedgeId h) const {
+    const std::uint32_t l = line_[h];
+    if (l != kNoTag && l == line_[d_.prev(h)]) return false;  // flat by construction
+    return corner_is_reflex(corner_of(d_, h));
+  }
+
+  /// The reflex corner at v with the lowest half-edge id, or invalid.
+  [[nodiscard]] HalfedgeId reflex_corner_at(NodeId v) const {
+    HalfedgeId best;
+    d_.for_each_outgoing(v, [&](HalfedgeId h) {
+      if (d_.face_of(h) != kOuter && (!best.valid() || h < best) && reflex(h)) best = h;
+    });
+    return best;
+  }
+
+  [[noreturn]] void fail(NodeId v, const std::string& why) const {
+    std::ostringstream os;
+    os.precision(17);
+    os << "decompose_convex: " << why << " at node " << v.idx() << " (" << d_.point(v).x << ", "
+       << d_.point(v).y << ")";
+    throw std::logic_error(os.str());
+  }
+
+  void grow() {
+    parity_.resize(d_.halfedge_capacity(), 0);
+    cycle_.resize(d_.halfedge_capacity(), 0);
+    area_.resize(d_.face_capacity(), 0.0);
+  }
+
+  /// Indexes the m pieces of a chord starting at `first` (along next) and their new nodes.
+  void index_chord(HalfedgeId first, std::uint32_t m) {
+    HalfedgeId h = first;
+    for (std::uint32_t k = 0; k < m; ++k, h = d_.next(h)) {
+      edges_.insert(edge_of(h));
+      if (k > 0) nodes_.insert(d_.origin(h), d_.point(d_.origin(h)));
+    }
+  }
+
+  // ---- holes -------------------------------------------------------------------------------
+  void join_holes(FaceId f) {
+    grow();
+    std::vector<HalfedgeId> holes = d_.face(f).inner;
+    d_.traverse_face(f, [&](HalfedgeId h) { cycle_[h.idx()] = 0; });
+    for (std::size_t i = 0; i < holes.size(); ++i)
+      for_cycle(holes[i], [&](HalfedgeId h) { cycle_[h.idx()] = std::uint32_t(i + 1); });
+    std::vector<std::size_t> pending(holes.size());
+    for (std::size_t i = 0; i < holes.size(); ++i) pending[i] = i;
+    while (!pending.empty()) {
+      std::vector<std::size_t> left;
+      for (std::size_t i : pending)
+        if (!bridge_hole(f, holes[i])) left.push_back(i);
+      if (left.size() == pending.size())
+        fail(d_.origin(holes[left.front()]), "no hole can be joined to the outer cycle");
+      pending = std::move(left);
+    }
+  }
+
+  template <class Fn>
+  void for_cycle(HalfedgeId start, Fn fn) const {
+    HalfedgeId h = start;
+    do {
+      fn(h);
+      h = d_.next(h);
+    } while (h != start);
+  }
+
+  /// Joins the hole cycle through `hole` to the joined cycle by the cheapest valid bridge.
+  bool bridge_hole(FaceId f, HalfedgeId hole) {
+    std::vector<HalfedgeId> corners;
+    for_cycle(hole, [&](HalfedgeId h) { corners.push_back(h); });
+    Candidate best;
+    HalfedgeId best_from;
+    for (std::uint32_t k = kNearest;; k *= 2) {
+      for (HalfedgeId c : corners) {
+        const Corner cv = corner_of(d_, c);
+        for (NodeId u : nodes_.nearest(cv.at, k)) {
+          d_.for_each_outgoing(u, [&](HalfedgeId g) {
+            if (d_.face_of(g) != f || cycle_[g.idx()] != 0) return;
+            if (evaluate_bridge(c, cv, g, best)) best_from = c;
+          });
+        }
+      }
+      if (best.found() || k >= nodes_.size()) break;
+    }
+    if (!best.found()) return false;
+    HalfedgeId h = best_from;
+    std::vector<HalfedgeId> hole_edges;
+    for_cycle(hole, [&](HalfedgeId x) { hole_edges.push_back(x); });
+    const HalfedgeId e = d_.connect_hole(f, best.target, h);
+    subdivide_chord_edge(d_, e, best.m);
+    grow();
+    for (HalfedgeId x : hole_edges) cycle_[x.idx()] = 0;
+    HalfedgeId x = e;
+    for (std::uint32_t k = 0; k < best.m; ++k, x = d_.next(x))
+      cycle_[x.idx()] = cycle_[d_.twin(x).idx()] = 0;
+    index_chord(e, best.m);
+    return true;
+  }
+
+  /// Scores the bridge from hole corner c to joined corner g; updates best if valid and cheaper.
+  bool evaluate_bridge(HalfedgeId c, const Corner& cv, HalfedgeId g, Candidate& best) const {
+    const Corner cu = corner_of(d_, g);
+    if (!in_open_wedge(cv, cu.at) || !in_open_wedge(cu, cv.at)) return false;
+    const double len = dist(cv.at, cu.at);
+    const auto m = std::uint32_t(std::max(1.0, std::round(len / a_)));
+    double cost = opt_.weights.angle * angle_term(cv, cu) +
+                  opt_.weights.length * length_term(len, a_) +
+                  opt_.weights.factor * factor_term(len, a_, m);
+    // Prefer hole nodes that are reflex for the domain: the bridge resolves them.
+    if (reflex(c) && splits_below_180(cv, cu.at)) cost -= kReflexPairBonus;
+    if (reflex(g) && splits_below_180(cu, cv.at)) cost -= kReflexPairBonus;
+    if (!(cost < best.cost)) return false;
+    if (!edges_.segment_clear(cv.at, cu.at, d_.origin(c), d_.origin(g))) return false;
+    best = Candidate{cost, g, false, 0.0, m};
+    return true;
+  }
+
+  // ---- parity labels and areas ---------------------------------------------------------------
+  void label_faces() {
+    grow();
+    for (std::uint32_t fi = 0; fi < d_.face_capacity(); ++fi) {
+      const FaceId f{fi};
+      if (d_.is_removed(f)) continue;
+      std::uint8_t p = 0;
+      std::uint32_t n = 0;
+      d_.traverse_face(f, [&](HalfedgeId h) { parity_[h.idx()] = p, p ^= 1, ++n; });
+      if (n % 2 != 0) {
+        std::ostringstream os;
+        os << "decompose_convex: face " << fi << " has an odd number (" << n
+           << ") of boundary sub-edges";
+        throw std::logic_error(os.str());
+      }
+      area_[fi] = face_area(d_, f);
+    }
+  }
+
+  /// Twice the signed area of the closed polygon origin(from), …, origin(to) [, tail], walking
+  /// at most kAreaWalkCap half-edges; nullopt when the side is longer.
+  [[nodiscard]] std::optional<double> side_area2(HalfedgeId from, HalfedgeId to,
+                                                 const Point2* tail) const {
+    const Point2 first = d_.point(d_.origin(from));
+    double sum = 0.0;
+    Point2 last = first;
+    std::uint32_t steps = 0;
+    for (HalfedgeId h = from; h != to; h = d_.next(h)) {
+      if (++steps > kAreaWalkCap) return std::nullopt;
+      const Point2 q = d_.point(d_.target(h));
+      sum += cross(last, q);
+      last = q;
+    }
+    if (tail)
+      sum += cross(last, *tail) + cross(*tail, first);
+    else
+      sum += cross(last, first);
+    return sum;
+  }
+
+  /// β from whichever side is short enough to walk (the other is the face area minus it).
+  [[nodiscard]] double balance(FaceId f, std::optional<double> side1,
+                               std::optional<double> side2) const {
+    const double total = area_[f.idx()];
+    if (side1) return balance_term(0.5 * *side1, total - 0.5 * *side1);
+    if (side2) return balance_term(0.5 * *side2, total - 0.5 * *side2);
+    return 0.0;
+  }
+
+  [[nodiscard]] std::uint32_t chord_count(double len, std::uint8_t parity_n1) const {
+    return parity_chord_count(len, a_, parity_n1 ? 1u : 2u);
+  }
+
+  // ---- reflex resolution -------------------------------------------------------------------
+  void resolve(HalfedgeId c) {
+    const FaceId f = d_.face_of(c);
+    const Corner cv = corner_of(d_, c);
+    Candidate best;
+    for (std::uint32_t k = kNearest;; k *= 2) {
+      for (NodeId u : nodes_.nearest(cv.at, k)) {
+        if (u == d_.origin(c)) continue;
+        d_.for_each_outgoing(u, [&](HalfedgeId g) {
+          if (d_.face_of(g) == f) evaluate_node(c, cv, g, best);
+        });
+      }
+      if (k == kNearest) evaluate_ray(c, cv, best);
+      if (best.found() || k >= nodes_.size()) break;
+    }
+    if (!best.found()) {  // complete fallback: every corner of the face
+      d_.traverse_face(f, [&](HalfedgeId g) {
+        if (d_.origin(g) != d_.origin(c)) evaluate_node(c, cv, g, best);
+      });
+    }
+    if (!best.found()) fail(d_.origin(c), "no valid chord for a reflex corner");
+    const HalfedgeId g = best.ray ? split_for_ray(best) : best.target;
+    commit_chord(c, g, best.m);
+  }
+
+  void evaluate_node(HalfedgeId c, const Corner& cv, HalfedgeId g, Candidate& best) const {
+    const Corner cu = corner_of(d_, g);
+    if (!splits_below_180(cv, cu.at) || !in_open_wedge(cu, cv.at)) return;
+    const double len = dist(cv.at, cu.at);
+    const std::uint32_t m = chord_count(len, parity_[c.idx()] ^ parity_[g.idx()]);
+    double cost = opt_.weights.angle * angle_term(cv, cu) +
+                  opt_.weights.length * length_term(len, a_) +
+                  opt_.weights.factor * factor_term(len, a_, m);
+    if (reflex(g) && splits_below_180(cu, cv.at)) cost -= kReflexPairBonus;
+    if (!(cost < best.cost)) return;  // β >= 0 can only add
+    const FaceId f = d_.face_of(c);
+    cost += opt_.weights.balance * balance(f, side_area2(c, g, nullptr), side_area2(g, c, nullptr));
+    if (!(cost < best.cost)) return;
+    if (!edges_.segment_clear(cv.at, cu.at, d_.origin(c), d_.origin(g))) return;
+    best = Candidate{cost, g, false, 0.0, m};
+  }
+
+  /// Where the split for a ray target at parameter s on half-edge e puts its nodes.
+  [[nodiscard]] RaySplit ray_split(HalfedgeId e, double s) const {
+    const Point2 A = d_.point(d_.origin(e)), B = d_.point(d_.target(e));
+    RaySplit r{};
+    r.at = lerp(A, B, s);
+    r.extra_before = s >= 0.5;  // the extra node goes into the longer remainder
+    if (r.extra_before) {
+      r.extra = lerp(A, B, 0.5 * s);
+      r.corner = Corner{r.extra, r.at, B};
+      r.far_a = A, r.far_b = r.extra;
+    } else {
+      r.extra = lerp(A, B, 0.5 * (1.0 + s));
+      r.corner = Corner{A, r.at, r.extra};
+      r.far_a = r.extra, r.far_b = B;
+    }
+    return r;
+  }
+
+  void evaluate_ray(HalfedgeId c, const Corner& cv, Candidate& best) const {
+    const FaceId f = d_.face_of(c);
+    // Bisector: the outgoing direction turned counter-clockwise by half the interior angle.
+    const double half = 0.5 * corner_angle_deg(cv) * (3.14159265358979323846 / 180.0);
+    const double ox = cv.next.x - cv.at.x, oy = cv.next.y - cv.at.y;
+    const Point2 dir{ox * std::cos(half) - oy * std::sin(half),
+                     ox * std::sin(half) + oy * std::cos(half)};
+    const auto hit = edges_.cast_ray(cv.at, dir, d_.origin(c), diag_);
+    if (!hit) return;
+    HalfedgeId e = hit->halfedge;
+    double s = hit->s_edge;
+    if (d_.face_of(e) != f) e = d_.twin(e), s = 1.0 - s;
+    if (d_.face_of(e) != f) return;
+    // The clamped target makes even pieces; in a narrow valid cone only the hit itself fits.
+    const double clamped = std::clamp(s, kRayClamp, 1.0 - kRayClamp);
+    if (!evaluate_ray_target(c, cv, e, clamped, best) && clamped != s)
+      evaluate_ray_target(c, cv, e, s, best);
+  }
+
+  /// Scores the Steiner target at parameter s on half-edge e (in c's face); true if valid.
+  bool evaluate_ray_target(HalfedgeId c, const Corner& cv, HalfedgeId e, double s,
+                           Candidate& best) const {
+    const FaceId f = d_.face_of(c);
+    const RaySplit r = ray_split(e, s);
+    const Point2 A = d_.point(d_.origin(e)), B = d_.point(d_.target(e));
+    if (r.at == A || r.at == B || r.extra == A || r.extra == B || r.extra == r.at) return false;
+    if (!splits_below_180(cv, r.at) || !in_open_wedge(r.corner, cv.at)) return false;
+    const double len = dist(cv.at, r.at);
+    // Corner at the Steiner point: pieces along e carry labels L, L+1, L.
+    const std::uint8_t label_at = parity_[e.idx()] ^ (r.extra_before ? 0 : 1);
+    const std::uint32_t m = chord_count(len, parity_[c.idx()] ^ label_at);
+    const Corner cu = r.corner;
+    double cost = opt_.weights.angle * angle_term(cv, cu) +
+                  opt_.weights.length * length_term(len, a_) +
+                  opt_.weights.factor * factor_term(len, a_, m) + kSteinerPenalty;
+    if (!(cost < best.cost)) return true;
+    cost += opt_.weights.balance *
+            balance(f, side_area2(c, e, &r.at), side_area2(d_.next(e), c, &r.at));
+    if (!(cost < best.cost)) return true;
+    if (!edges_.segment_clear(cv.at, r.at, d_.origin(c), NodeId{}, edge_of(e))) return false;
+    if (geometry::segments_intersect(cv.at, r.at, r.far_a, r.far_b)) return false;
+    best = Candidate{cost, e, true, s, m};
+    return true;
+  }
+
+  /// Splits the hit sub-edge into three pieces; returns the corner at the Steiner target.
+  HalfedgeId split_for_ray(const Candidate& cand) {
+    const HalfedgeId e = cand.target;
+    const RaySplit r = ray_split(e, cand.s);
+    const std::uint8_t L = parity_[e.idx()], T = parity_[d_.twin(e).idx()];
+    HalfedgeId pieces[3];
+    HalfedgeId corner;
+    const HalfedgeId h1 = d_.split_edge(e, r.at);  // e: A -> at, h1: at -> B
+    if (r.extra_before) {
+      const HalfedgeId h2 = d_.split_edge(e, r.extra);  // e: A -> extra, h2: extra -> at
+      pieces[0] = e, pieces[1] = h2, pieces[2] = h1, corner = h1;
+    } else {
+      const HalfedgeId h2 = d_.split_edge(h1, r.extra);  // h1: at -> extra, h2: extra -> B
+      pieces[0] = e, pieces[1] = h1, pieces[2] = h2, corner = h1;
+    }
+    grow();
+    for (int i = 0; i < 3; ++i) {
+      const std::uint8_t odd = i == 1 ? 1 : 0;
+      parity_[pieces[i].idx()] = L ^ odd;
+      parity_[d_.twin(pieces[i]).idx()] = T ^ odd;
+      if (i > 0) {
+        edges_.insert(edge_of(pieces[i]));
+        nodes_.insert(d_.origin(pieces[i]), d_.point(d_.origin(pieces[i])));
+      }
+    }
+    return corner;
+  }
+
+  /// Adds the chord c -> g with m pieces; the smaller side becomes the new face, so the
+  /// relabelling inside split_face and the area update cost O(smaller side).
+  void commit_chord(HalfedgeId c, HalfedgeId g, std::uint32_t m) {
+    const FaceId f = d_.face_of(c);
+    bool side2_smaller = false;  // side 1 = c … prev(g), side 2 = g … prev(c)
+    for (HalfedgeId x = c, y = g;;) {
+      x = d_.next(x);
+      if (x == g) break;
+      y = d_.next(y);
+      if (y == c) {
+        side2_smaller = true;
+        break;
+      }
+    }
+    const HalfedgeId ei = side2_smaller ? c : g, ej = side2_smaller ? g : c;
+    const std::uint8_t Li = parity_[ei.idx()], Lj = parity_[ej.idx()];
+    const FaceId nf = add_chord(d_, f, ei, ej, m);
+    grow();
+    // Pieces origin(ei) -> origin(ej) end at prev(ej); label piece k from oi as Li + k, its
+    // twin (piece m-1-k from oj) as Lj + m-1-k: this keeps both cycles alternating.
+    HalfedgeId first = d_.prev(ej);
+    for (std::uint32_t k = 1; k < m; ++k) first = d_.prev(first);
+    HalfedgeId h = first;
+    for (std::uint32_t k = 0; k < m; ++k, h = d_.next(h)) {
+      parity_[h.idx()] = std::uint8_t((Li + k) & 1u);
+      parity_[d_.twin(h).idx()] = std::uint8_t((Lj + (m - 1 - k)) & 1u);
+    }
+    index_chord(first, m);
+    area_[nf.idx()] = face_area(d_, nf);
+    area_[f.idx()] -= area_[nf.idx()];
+  }
+
+  Dcel& d_;
+  MeshOptions opt_;
+  double a_;
+  Attribute<HalfedgeId, std::uint32_t> line_;
+  EdgeIndex edges_;
+  NodeIndex nodes_;
+  double diag_ = 0.0;
+  std::vector<std::uint8_t> parity_;  ///< per half-edge: position along its face cycle mod 2
+  std::vector<std::uint32_t> cycle_;  ///< hole phase: 0 joined, i + 1 pending hole i
+  std::vector<double> area_;          ///< per face: signed area (scores only)
+};
+
+}  // namespace
+
+bool is_reflex_corner(Dcel& dcel, HalfedgeId h) {
+  auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  const std::uint32_t l = line[h];
+  if (l != kNoTag && l == line[dcel.prev(h)]) return false;
+  return corner_is_reflex(corner_of(dcel, h));
+}
+
+void decompose_convex(Dcel& dcel, const MeshOptions& options) { Decomposer(dcel, options).run(); }
+
+}  // namespace quadra::mesh

@@ -1,0 +1,158 @@
+// Exact wedge / visibility tests and the rtrees behind the candidate search.
+#include "mesh/visibility.hpp"
+
+#include <algorithm>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <cmath>
+#include <iterator>
+#include <utility>
+
+#include "geometry/predicates.hpp"
+
+namespace quadra::mesh {
+namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using BBox = bg::model::box<BPoint>;
+using geometry::orientation;
+
+/// Box of two points; coordinate comparisons only, so it contains the segment exactly.
+BBox box_of(Point2 p, Point2 q) {
+  return BBox(BPoint(std::min(p.x, q.x), std::min(p.y, q.y)),
+              BPoint(std::max(p.x, q.x), std::max(p.y, q.y)));
+}
+
+/// The corner's turn is exactly flat and continuing (180°).
+bool is_flat(const Corner& c) {
+  return orientation(c.prev, c.at, c.next) == 0 &&
+         geometry::collinear_are_ordered_along_line(c.prev, c.at, c.next);
+}
+
+}  // namespace
+
+bool corner_is_reflex(const Corner& c) {
+  const int o = orientation(c.prev, c.at, c.next);
+  return o < 0 || (o == 0 && !geometry::collinear_are_ordered_along_line(c.prev, c.at, c.next));
+}
+
+bool splits_below_180(const Corner& c, Point2 q) {
+  // Left of at -> next (piece from next < 180°) and right of at -> prev (piece to prev < 180°).
+  return orientation(c.at, c.next, q) > 0 && orientation(c.at, c.prev, q) < 0;
+}
+
+bool in_open_wedge(const Corner& c, Point2 q) {
+  if (!corner_is_reflex(c) || is_flat(c)) return splits_below_180(c, q);
+  // Reflex: inside unless in the closed convex complement sector.
+  return orientation(c.at, c.next, q) > 0 || orientation(c.at, c.prev, q) < 0;
+}
+
+// ---- EdgeIndex ------------------------------------------------------------------------------
+
+struct EdgeIndex::Impl {
+  const Dcel* dcel;
+  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::rstar<16>> tree;
+
+  [[nodiscard]] std::pair<HalfedgeId, HalfedgeId> halves(std::uint32_t e) const {
+    return {HalfedgeId{2 * e}, HalfedgeId{2 * e + 1}};
+  }
+  [[nodiscard]] BBox box(std::uint32_t e) const {
+    const auto [h, t] = halves(e);
+    return box_of(dcel->point(dcel->origin(h)), dcel->point(dcel->origin(t)));
+  }
+};
+
+EdgeIndex::EdgeIndex(const Dcel& dcel) : impl_(std::make_unique<Impl>()) {
+  impl_->dcel = &dcel;
+  std::vector<std::pair<BBox, std::uint32_t>> values;
+  for (std::uint32_t e = 0; 2 * e < dcel.halfedge_capacity(); ++e)
+    if (!dcel.is_removed(HalfedgeId{2 * e})) values.emplace_back(impl_->box(e), e);
+  impl_->tree = decltype(impl_->tree)(values.begin(), values.end());  // bulk load (packing)
+}
+
+EdgeIndex::~EdgeIndex() = default;
+
+void EdgeIndex::insert(std::uint32_t edge) { impl_->tree.insert({impl_->box(edge), edge}); }
+
+bool EdgeIndex::segment_clear(Point2 p, Point2 q, NodeId np, NodeId nq,
+                              std::uint32_t skip_edge) const {
+  const Dcel& d = *impl_->dcel;
+  for (auto it = impl_->tree.qbegin(bgi::intersects(box_of(p, q))); it != impl_->tree.qend();
+       ++it) {
+    const std::uint32_t e = it->second;
+    if (e == skip_edge) continue;
+    const auto [h, t] = impl_->halves(e);
+    const NodeId a = d.origin(h), b = d.origin(t);
+    // Edges at the chord's own end nodes meet it there only: the callers' strict wedge tests
+    // already exclude a collinear overlap.
+    if (a == np || b == np || a == nq || b == nq) continue;
+    if (geometry::segments_intersect(p, q, d.point(a), d.point(b))) return false;
+  }
+  return true;
+}
+
+std::optional<RayHit> EdgeIndex::cast_ray(Point2 o, Point2 dir, NodeId origin_node,
+                                          double max_t) const {
+  const Dcel& d = *impl_->dcel;
+  const double norm = std::hypot(dir.x, dir.y);
+  if (!(norm > 0.0)) return std::nullopt;
+  const Point2 u{dir.x / norm, dir.y / norm};
+  std::optional<RayHit> best;
+  // Grow the search box geometrically: a near hit costs a small query.
+  for (double reach = max_t / 1024.0;; reach *= 4.0) {
+    reach = std::min(reach, max_t);
+    const Point2 end{o.x + reach * u.x, o.y + reach * u.y};
+    for (auto it = impl_->tree.qbegin(bgi::intersects(box_of(o, end))); it != impl_->tree.qend();
+         ++it) {
+      const auto [h, t] = impl_->halves(it->second);
+      if (d.origin(h) == origin_node || d.origin(t) == origin_node) continue;
+      const Point2 a = d.point(d.origin(h)), b = d.point(d.origin(t));
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      const double den = u.x * ey - u.y * ex;
+      if (den == 0.0) continue;  // parallel: no single hit point
+      const double wx = a.x - o.x, wy = a.y - o.y;
+      const double tr = (wx * ey - wy * ex) / den;
+      const double se = (wx * u.y - wy * u.x) / den;
+      if (tr <= 0.0 || se < 0.0 || se > 1.0 || tr > reach) continue;
+      if (!best || tr < best->t_ray || (tr == best->t_ray && it->second < edge_of(best->halfedge)))
+        best = RayHit{h, tr, se};
+    }
+    if (best || reach >= max_t) return best;
+  }
+}
+
+// ---- NodeIndex ------------------------------------------------------------------------------
+
+struct NodeIndex::Impl {
+  bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::rstar<16>> tree;
+};
+
+NodeIndex::NodeIndex(const Dcel& dcel) : impl_(std::make_unique<Impl>()) {
+  std::vector<std::pair<BPoint, std::uint32_t>> values;
+  for (std::uint32_t v = 0; v < dcel.node_capacity(); ++v) {
+    const NodeId n{v};
+    if (dcel.is_removed(n)) continue;
+    values.emplace_back(BPoint(dcel.point(n).x, dcel.point(n).y), v);
+  }
+  impl_->tree = decltype(impl_->tree)(values.begin(), values.end());
+}
+
+NodeIndex::~NodeIndex() = default;
+
+void NodeIndex::insert(NodeId n, Point2 p) { impl_->tree.insert({BPoint(p.x, p.y), n.idx()}); }
+
+std::vector<NodeId> NodeIndex::nearest(Point2 p, std::uint32_t k) const {
+  std::vector<std::pair<BPoint, std::uint32_t>> found;
+  impl_->tree.query(bgi::nearest(BPoint(p.x, p.y), k), std::back_inserter(found));
+  std::vector<NodeId> ids;
+  ids.reserve(found.size());
+  for (const auto& v : found) ids.emplace_back(v.second);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::uint32_t NodeIndex::size() const { return std::uint32_t(impl_->tree.size()); }
+
+}  // namespace quadra::mesh

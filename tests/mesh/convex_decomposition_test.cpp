@@ -1,0 +1,227 @@
+// Convex decomposition on every data polygon, on holes, and for speed and determinism.
+#include "mesh/convex_decomposition.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "geometry/polygon_io.hpp"
+#include "geometry/polygon_measures.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/validate.hpp"
+#include "mesh/boundary_subdivision.hpp"
+#include "mesh/chord.hpp"
+
+namespace quadra::mesh {
+namespace {
+
+using geometry::Polygon;
+
+geometry::Ring ring(std::vector<Point2> pts) {
+  geometry::Ring r;
+  r.points = std::move(pts);
+  for (std::uint32_t i = 0; i < r.points.size(); ++i)
+    r.source_vertex.push_back(i), r.source_edge.push_back(i);
+  return r;
+}
+
+/// Unit-ish square with two clockwise square holes.
+Polygon square_with_two_holes() {
+  Polygon p{ring({{0, 0}, {4, 0}, {4, 2}, {0, 2}}), {}};
+  p.holes.push_back(ring({{0.5, 0.5}, {0.5, 1.5}, {1.5, 1.5}, {1.5, 0.5}}));
+  p.holes.push_back(ring({{2.5, 0.7}, {2.9, 1.6}, {3.4, 0.6}}));
+  return p;
+}
+
+/// Star-shaped "coastline": radius from a sum of random sines (seeded), n vertices.
+Polygon coastline(std::size_t n) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> phase(0.0, 6.283185307179586);
+  std::vector<double> ph(300);
+  for (double& x : ph) x = phase(rng);
+  std::vector<Point2> pts;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = 6.283185307179586 * double(i) / double(n);
+    double r = 1.0;
+    for (std::size_t k = 1; k <= ph.size(); ++k)
+      r += 0.35 / double(k) * std::sin(double(k) * t + ph[k - 1]);
+    r = std::max(r, 0.05);
+    pts.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  geometry::RawPolygon raw{"<coastline>", {geometry::RawRing{pts, {}}}};
+  return geometry::validate(raw).polygon;
+}
+
+/// Distance of c.at from the line prev-next, relative to the coordinates' size.
+double off_line(Point2 p, Point2 v, Point2 n) {
+  const double dx = n.x - p.x, dy = n.y - p.y;
+  const double len = std::hypot(dx, dy);
+  return std::abs(dx * (v.y - p.y) - dy * (v.x - p.x)) / len;
+}
+
+/// Every property decompose_convex promises; returns the number of faces.
+std::uint32_t check_decomposition(Dcel& d, double polygon_area, double a, const std::string& what) {
+  EXPECT_EQ(d.check_invariants(), "") << what;
+  auto line = d.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  double area = 0.0, scale = 0.0;
+  for (std::uint32_t v = 0; v < d.node_capacity(); ++v)
+    scale = std::max({scale, std::abs(d.point(NodeId{v}).x), std::abs(d.point(NodeId{v}).y)});
+  std::uint32_t faces = 0, reflex = 0, odd = 0, inner = 0, far_off = 0;
+  for (std::uint32_t fi = 0; fi < d.face_capacity(); ++fi) {
+    const FaceId f{fi};
+    if (d.is_removed(f)) continue;
+    ++faces;
+    inner += std::uint32_t(d.face(f).inner.size());
+    const auto hs = d.face_halfedges(f);
+    if (hs.size() % 2 != 0) ++odd;
+    double twice = 0.0;
+    for (HalfedgeId h : hs) {
+      const Point2 p = d.point(d.origin(d.prev(h))), v = d.point(d.origin(h)),
+                   n = d.point(d.target(h));
+      twice += v.x * n.y - v.y * n.x;
+      if (is_reflex_corner(d, h)) {
+        ++reflex;
+        ADD_FAILURE() << what << ": reflex corner at node " << d.origin(h).idx() << " (" << v.x
+                      << ", " << v.y << ") in face " << fi;
+      }
+      // Flat-by-construction corners: exact orientation may be off by rounding only.
+      const bool same_line = line[h] != kNoTag && line[h] == line[d.prev(h)];
+      if (same_line && geometry::orientation(p, v, n) < 0 && off_line(p, v, n) > 1e-12 * scale)
+        ++far_off;
+    }
+    area += 0.5 * twice;
+  }
+  EXPECT_EQ(reflex, 0u) << what;
+  EXPECT_EQ(odd, 0u) << what;
+  EXPECT_EQ(inner, 0u) << what;
+  EXPECT_EQ(far_off, 0u) << what;
+  EXPECT_NEAR(area, polygon_area, 1e-9 * polygon_area) << what;
+  (void)a;
+  return faces;
+}
+
+/// Subdivides, decomposes and checks; returns seconds spent in decompose_convex.
+double run(const Polygon& poly, double a, const std::string& what, std::uint32_t* faces = nullptr) {
+  Dcel d = make_boundary_dcel(poly, subdivide_boundary(poly, a));
+  MeshOptions opt;
+  opt.size = a;
+  const auto t0 = std::chrono::steady_clock::now();
+  decompose_convex(d, opt);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::uint32_t nf = check_decomposition(d, geometry::signed_area(poly), a, what);
+  if (faces) *faces = nf;
+  return s;
+}
+
+std::vector<std::string> data_files() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(QUADRA_TEST_DATA_DIR)) {
+    const std::string p = e.path().string();
+    if (p.size() > 9 && p.ends_with(".poly.txt")) files.push_back(p);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(DecomposeConvex, EveryDataPolygonAtTwoSizes) {
+  const auto files = data_files();
+  ASSERT_GE(files.size(), 13u);
+  for (const auto& file : files) {
+    const Polygon poly = geometry::load_polygon(file);
+    const double area = geometry::signed_area(poly);
+    for (double n : {1000.0, 10000.0}) {
+      const double a = std::sqrt(area / n);
+      std::uint32_t faces = 0;
+      const double s = run(poly, a, file + " a=sqrt(area/" + std::to_string(int(n)) + ")", &faces);
+      std::cout << "[decompose] " << std::filesystem::path(file).filename().string() << " n=" << n
+                << " faces=" << faces << " time=" << s * 1e3 << " ms\n";
+    }
+  }
+}
+
+TEST(DecomposeConvex, ConvexPolygonGetsNoChord) {
+  const Polygon sq{ring({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), {}};
+  Dcel d = make_boundary_dcel(sq, subdivide_boundary(sq, 0.1));
+  const auto before = d.num_edges();
+  MeshOptions opt;
+  opt.size = 0.1;
+  decompose_convex(d, opt);
+  EXPECT_EQ(d.num_edges(), before);
+  EXPECT_EQ(d.num_faces(), 1u);
+}
+
+TEST(DecomposeConvex, SquareWithTwoHoles) {
+  const Polygon p = square_with_two_holes();
+  for (double a : {0.5, 0.2, 0.05, 0.013}) {
+    std::uint32_t faces = 0;
+    run(p, a, "two holes a=" + std::to_string(a), &faces);
+    EXPECT_GE(faces, 2u);  // each hole needs at least its bridges plus a cut
+  }
+}
+
+TEST(DecomposeConvex, LShapeOneChordFromTheReflexCorner) {
+  const Polygon l = geometry::load_polygon(QUADRA_TEST_DATA_DIR "/lshape.poly.txt");
+  Dcel d = make_boundary_dcel(l, subdivide_boundary(l, 0.1));
+  MeshOptions opt;
+  opt.size = 0.1;
+  decompose_convex(d, opt);
+  EXPECT_EQ(d.num_faces(), 2u);
+  check_decomposition(d, 0.75, 0.1, "lshape");
+}
+
+TEST(DecomposeConvex, Deterministic) {
+  const Polygon poly = geometry::load_polygon(QUADRA_TEST_DATA_DIR "/randsimple1000.poly.txt");
+  const double a = std::sqrt(geometry::signed_area(poly) / 10000.0);
+  MeshOptions opt;
+  opt.size = a;
+  Dcel d1 = make_boundary_dcel(poly, subdivide_boundary(poly, a));
+  Dcel d2 = make_boundary_dcel(poly, subdivide_boundary(poly, a));
+  decompose_convex(d1, opt);
+  decompose_convex(d2, opt);
+  ASSERT_EQ(d1.node_capacity(), d2.node_capacity());
+  ASSERT_EQ(d1.halfedge_capacity(), d2.halfedge_capacity());
+  for (std::uint32_t v = 0; v < d1.node_capacity(); ++v)
+    ASSERT_EQ(d1.point(NodeId{v}), d2.point(NodeId{v}));
+  for (std::uint32_t h = 0; h < d1.halfedge_capacity(); ++h)
+    ASSERT_EQ(d1.next(HalfedgeId{h}), d2.next(HalfedgeId{h}));
+}
+
+TEST(DecomposeConvex, CoastlineOf10000VerticesIsFast) {
+  const Polygon poly = coastline(10000);
+  const double area = geometry::signed_area(poly);
+  for (double n : {1e4, 1e5}) {
+    const double a = std::sqrt(area / n);
+    std::uint32_t faces = 0;
+    const double s = run(poly, a, "coastline10000", &faces);
+    std::cout << "[decompose] coastline10000 reflex=" << geometry::reflex_count(poly) << " n=" << n
+              << " faces=" << faces << " time=" << s * 1e3 << " ms\n";
+    EXPECT_LT(s, 3.0);  // loose bound for a shared machine; measured times are printed
+  }
+}
+
+TEST(DecomposeConvex, NorwayIsFast) {
+  const Polygon poly = geometry::load_polygon(QUADRA_TEST_DATA_DIR "/norway.poly.txt");
+  const double area = geometry::signed_area(poly);
+  for (double n : {1e4, 1e5}) {
+    std::uint32_t faces = 0;
+    const double s = run(poly, std::sqrt(area / n), "norway", &faces);
+    std::cout << "[decompose] norway n=" << n << " faces=" << faces << " time=" << s * 1e3
+              << " ms\n";
+    EXPECT_LT(s, 3.0);
+  }
+}
+
+TEST(DecomposeConvex, RejectsBadSize) {
+  const Polygon sq{ring({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), {}};
+  Dcel d = make_boundary_dcel(sq, subdivide_boundary(sq, 0.1));
+  EXPECT_THROW(decompose_convex(d, MeshOptions{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadra::mesh
