@@ -53,7 +53,7 @@ bool in_open_wedge(const Corner& c, Point2 q) {
 
 struct EdgeIndex::Impl {
   const Dcel* dcel;
-  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::rstar<16>> tree;
+  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree;
 
   [[nodiscard]] std::pair<HalfedgeId, HalfedgeId> halves(std::uint32_t e) const {
     return {HalfedgeId{2 * e}, HalfedgeId{2 * e + 1}};
@@ -126,7 +126,7 @@ std::optional<RayHit> EdgeIndex::cast_ray(Point2 o, Point2 dir, NodeId origin_no
 // ---- NodeIndex ------------------------------------------------------------------------------
 
 struct NodeIndex::Impl {
-  bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::rstar<16>> tree;
+  bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::quadratic<16>> tree;
 };
 
 NodeIndex::NodeIndex(const Dcel& dcel) : impl_(std::make_unique<Impl>()) {
