@@ -1,0 +1,79 @@
+// Stage 4: fill one convex face with strictly convex quads (docs/algorithms-fill.md).
+// Order: strictly convex quad → itself; structured patch → transfinite grid; 6/8/10 nodes →
+// best template; anything left (or any invalid plan) → the provable ring-and-ladder fallback.
+// Every plan is computed and checked exactly before the DCEL is modified.
+#include "mesh/face_fill.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "mesh/fill_plan.hpp"
+#include "mesh/quad_templates.hpp"
+#include "mesh/ring_fan_fill.hpp"
+#include "mesh/structured_fill.hpp"
+
+namespace quadra::mesh {
+
+namespace {
+
+[[noreturn]] void fail(FaceId f, const std::vector<Point2>& ring, const std::string& why) {
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "fill_face: face " << f.idx() << " cannot be filled (" << why << "); nodes:";
+  for (const Point2& p : ring) msg << " (" << p.x << ", " << p.y << ")";
+  throw std::logic_error(msg.str());
+}
+
+/// Throws unless the ring is even, >= 4 nodes, convex (flat nodes allowed, no spikes) and turns
+/// once around (a polygon with only left turns that winds twice is rejected).
+void check_fillable(FaceId f, const std::vector<Point2>& ring) {
+  const std::size_t n = ring.size();
+  if (n < 4 || n % 2 != 0) fail(f, ring, std::to_string(n) + " nodes, need an even number >= 4");
+  double turning = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
+    const int o = exact_orientation(a, b, c);
+    if (o < 0) fail(f, ring, "reflex node " + std::to_string(i));
+    if (o == 0 && !strictly_between(a, b, c)) fail(f, ring, "degenerate node " + std::to_string(i));
+    const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+    turning += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  }
+  if (turning > 3.0 * std::numbers::pi) fail(f, ring, "boundary winds more than once");
+}
+
+bool is_strictly_convex_quad(const std::vector<Point2>& r) {
+  return r.size() == 4 && strictly_convex_quad(r[0], r[1], r[2], r[3]);
+}
+
+/// The plan for a fillable ring: structured grid, template or fallback, first valid wins.
+FillPlan choose_plan(const std::vector<Point2>& ring) {
+  if (auto corners = structured_corners(ring)) {
+    FillPlan plan = structured_plan(ring, *corners);
+    if (plan_is_valid(plan)) return plan;
+  }
+  if (auto plan = best_template_plan(ring)) return *plan;
+  return ring_fan_plan(ring);
+}
+
+}  // namespace
+
+void fill_face(Dcel& dcel, FaceId f, double /*a*/) {
+  const std::vector<Point2> ring = face_points(dcel, f);
+  check_fillable(f, ring);
+  if (is_strictly_convex_quad(ring)) return;
+  FillPlan plan;
+  try {
+    plan = choose_plan(ring);
+  } catch (const std::logic_error& e) {
+    fail(f, ring, e.what());
+  }
+  apply_fill_plan(dcel, f, plan);
+}
+
+bool is_structured_patch(const Dcel& dcel, FaceId f) {
+  return structured_corners(face_points(dcel, f)).has_value();
+}
+
+}  // namespace quadra::mesh

@@ -1,0 +1,154 @@
+// Ring-and-ladder fallback.
+//
+// Proof sketch (full text in docs/algorithms-fill.md). Let the face be convex with nodes
+// b_0 … b_{N−1} (CCW, flat nodes allowed, N even) and c strictly inside (strictly left of every
+// edge line). Put p_i = c + s_i (b_i − c) with 0 < s_i < 1. Seen from c the b_i are in strictly
+// increasing angular order with gaps θ_i ∈ (0°, 180°). Ring quad (b_i, b_{i+1}, p_{i+1}, p_i):
+//  * at b_i and b_{i+1}: p_i, p_{i+1} lie strictly left of the edge line b_i b_{i+1} (signed
+//    distance (1 − s) d_i > 0, d_i that of c);
+//  * at p_{i+1}: p_i lies strictly left of the line b_{i+1} -> c, since b_i does (0 < θ_i < 180°);
+//  * at p_i: p_{i+1} lies strictly left of the line p_i -> b_i for the same reason.
+// So every ring quad is strictly convex, whatever the s_i. With s_i = r / |b_i − c| the p_i lie
+// on a circle in strict angular order, so the inner polygon is strictly convex, and any four of
+// its vertices in cyclic order form a strictly convex quad: the ladder quads
+// (p_{s+j}, p_{s+j+1}, p_{s−2−j}, p_{s−1−j}) tile it. Flat boundary nodes are never quad corners
+// of 180°: each b_i is a corner of exactly two ring quads, each with one boundary edge at b_i.
+#include "mesh/ring_fan_fill.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mesh/quad_templates.hpp"
+
+namespace quadra::mesh {
+
+namespace {
+
+bool strictly_inside(const std::vector<Point2>& ring, const Point2& c) {
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    if (exact_orientation(ring[i], ring[(i + 1) % ring.size()], c) <= 0) return false;
+  return true;
+}
+
+double dist(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+/// Inner ring points p_i = c + s_i (b_i − c), s_i = scale(i).
+template <class Scale>
+std::vector<Point2> inner_ring(const std::vector<Point2>& ring, const Point2& c, Scale scale) {
+  std::vector<Point2> out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const double s = scale(i);
+    out.push_back({c.x + s * (ring[i].x - c.x), c.y + s * (ring[i].y - c.y)});
+  }
+  return out;
+}
+
+bool strictly_convex_polygon(const std::vector<Point2>& p) {
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (exact_orientation(p[i], p[(i + 1) % n], p[(i + 2) % n]) <= 0) return false;
+  return true;
+}
+
+/// Quads of the inner polygon (indices 0..n−1 local): best template if small, else the ladder.
+std::optional<FillPlan> inner_plan(const std::vector<Point2>& inner) {
+  std::optional<FillPlan> best = best_template_plan(inner);
+  if (!strictly_convex_polygon(inner)) return best;
+  FillPlan ladder;
+  ladder.points = inner;
+  ladder.num_boundary = std::uint32_t(inner.size());
+  std::vector<std::uint32_t> v(inner.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::uint32_t(i);
+  ladder.quads = ladder_quads(inner, v);
+  if (!best || plan_score(ladder) > plan_score(*best)) best = std::move(ladder);
+  return best;
+}
+
+/// The whole plan: ring quads, then the inner plan shifted behind the ring nodes.
+FillPlan assemble(const std::vector<Point2>& ring, const FillPlan& inner) {
+  const auto n = std::uint32_t(ring.size());
+  FillPlan plan;
+  plan.points = ring;
+  plan.num_boundary = n;
+  plan.points.insert(plan.points.end(), inner.points.begin(), inner.points.end());
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    plan.quads.push_back({i, j, n + j, n + i});
+  }
+  for (PlanQuad q : inner.quads) {
+    for (auto& v : q) v += n;
+    plan.quads.push_back(q);
+  }
+  return plan;
+}
+
+}  // namespace
+
+std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring) {
+  const std::size_t n = ring.size();
+  Point2 corners{}, all{};
+  std::size_t k = 0;
+  double a2 = 0.0, cx = 0.0, cy = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &p = ring[i], &q = ring[(i + 1) % n];
+    all.x += p.x / double(n), all.y += p.y / double(n);
+    if (exact_orientation(ring[(i + n - 1) % n], p, q) > 0) corners.x += p.x, corners.y += p.y, ++k;
+    const double w = p.x * q.y - q.x * p.y;
+    a2 += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
+  }
+  std::vector<Point2> tries;
+  if (k > 0) tries.push_back({corners.x / double(k), corners.y / double(k)});
+  if (a2 > 0.0) tries.push_back({cx / (3.0 * a2), cy / (3.0 * a2)});
+  tries.push_back(all);
+  for (const Point2& c : tries)
+    if (strictly_inside(ring, c)) return c;
+  return std::nullopt;
+}
+
+std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
+                                   const std::vector<std::uint32_t>& v) {
+  const std::size_t n = v.size();
+  const std::size_t step = n > 32 ? n / 16 : 1;
+  std::vector<PlanQuad> best;
+  double best_score = -3.0;
+  for (std::size_t s = 0; s < n / 2; s += step) {
+    std::vector<PlanQuad> quads;
+    double lo = 1.0;
+    for (std::size_t j = 0; j + 2 <= n / 2; ++j) {
+      const PlanQuad q{v[(s + j) % n], v[(s + j + 1) % n], v[(s + 2 * n - 2 - j) % n],
+                       v[(s + 2 * n - 1 - j) % n]};
+      lo = std::min(lo, scaled_jacobian(pts[q[0]], pts[q[1]], pts[q[2]], pts[q[3]]));
+      quads.push_back(q);
+    }
+    if (lo > best_score) best_score = lo, best = std::move(quads);
+  }
+  return best;
+}
+
+FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
+  const std::optional<Point2> c = strict_interior_point(ring);
+  if (!c) throw std::logic_error("ring fallback: no strictly interior point found");
+  double dmin = dist(ring[0], *c);
+  for (const Point2& b : ring) dmin = std::min(dmin, dist(b, *c));
+  std::vector<std::vector<Point2>> variants;
+  for (double rho : {0.5, 0.35, 0.7})  // circles first: valid by construction
+    variants.push_back(
+        inner_ring(ring, *c, [&](std::size_t i) { return rho * dmin / dist(ring[i], *c); }));
+  for (double t : {0.5, 0.65})  // scaled copies: better shaped, checked exactly
+    variants.push_back(inner_ring(ring, *c, [&](std::size_t) { return t; }));
+  std::optional<FillPlan> best;
+  double best_score = -3.0;
+  for (const auto& inner : variants) {
+    const std::optional<FillPlan> ip = inner_plan(inner);
+    if (!ip) continue;
+    FillPlan plan = assemble(ring, *ip);
+    if (!plan_is_valid(plan)) continue;
+    const double score = plan_score(plan);
+    if (score > best_score) best_score = score, best = std::move(plan);
+  }
+  if (!best) throw std::logic_error("ring fallback: no variant passed the exact convexity check");
+  return *best;
+}
+
+}  // namespace quadra::mesh

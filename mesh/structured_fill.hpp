@@ -1,0 +1,24 @@
+#pragma once
+// Structured fill: quad-like faces with matching opposite side counts, by transfinite
+// interpolation (a discrete Coons patch), planned before the DCEL is touched.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "mesh/fill_plan.hpp"
+
+namespace quadra::mesh {
+
+/// Interior angle (degrees) below which a node counts as a corner of a structured patch.
+inline constexpr double kCornerAngleDeg = 150.0;
+
+/// The 4 corners of a quad-like ring (positions in the ring, CCW) when exactly 4 nodes have an
+/// interior angle below kCornerAngleDeg (and are strictly convex, exactly) and opposite sides
+/// have equal sub-edge counts; std::nullopt otherwise.
+std::optional<std::array<std::size_t, 4>> structured_corners(const std::vector<Point2>& ring);
+
+/// Transfinite-interpolation plan of a quad-like ring with the given corners: (n × m) quads,
+/// (n − 1)(m − 1) interior nodes. Not validated (call plan_is_valid).
+FillPlan structured_plan(const std::vector<Point2>& ring, const std::array<std::size_t, 4>& c);
+
+}  // namespace quadra::mesh
