@@ -43,6 +43,7 @@ RawPolygon read_poly_txt(std::istream& in, const std::string& source) {
   while (std::getline(in, line)) {
     ++number;
     std::string_view text(line);
+    if (number == 1 && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 BOM
     if (const auto hash = text.find('#'); hash != std::string_view::npos)
       text = text.substr(0, hash);
     text = trim(text);

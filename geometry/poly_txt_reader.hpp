@@ -5,8 +5,9 @@
 // comment to the end of the line; a blank line or a line "hole" (any case) ends the current
 // ring and starts the next one. The first ring is the outer ring, the others are holes. Several
 // blank lines (or "hole" lines) in a row start only one ring; a "hole" line before any vertex is
-// an error. Numbers are read with std::from_chars (locale independent; "nan" and "inf" parse and
-// are rejected later by validate(), naming FILE:LINE).
+// an error. A UTF-8 byte-order mark and CR-LF line ends are accepted. Numbers are read with
+// std::from_chars (locale independent; "nan" and "inf" parse and are rejected later by validate(),
+// naming FILE:LINE).
 //
 // Errors (InputError): "FILE:LINE: 'tok' is not a number";
 // "FILE:LINE: expected 2 coordinates 'x y', found N"; "FILE:LINE: 'hole' before the outer ring".

@@ -10,7 +10,8 @@
 #include <optional>
 #include <utility>
 
-#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/point.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
 #include "geometry/input_error.hpp"

@@ -66,3 +66,10 @@ TEST(PolyTxtReader, NanAndInfinityParseForValidation) {
   EXPECT_TRUE(std::isinf(poly.rings[0].points[1].y));
   EXPECT_TRUE(std::isinf(poly.rings[0].points[2].x));
 }
+
+TEST(PolyTxtReader, ByteOrderMarkAndCrLf) {
+  const auto poly = read("\xEF\xBB\xBF" "0 0\r\n1 0\r\nhole\r\n0.5 0.5\r\n");
+  ASSERT_EQ(poly.rings.size(), 2u);
+  EXPECT_EQ(poly.rings[0].points[0], (g::Point2{0, 0}));
+  EXPECT_EQ(poly.rings[1].points[0], (g::Point2{0.5, 0.5}));
+}
