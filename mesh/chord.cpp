@@ -26,10 +26,7 @@ HalfedgeId subdivide_chord_edge(Dcel& dcel, HalfedgeId h, std::uint32_t m) {
   const Point2 p = dcel.point(dcel.origin(h));
   const Point2 q = dcel.point(dcel.target(h));
   HalfedgeId last = h;
-  for (std::uint32_t k = 1; k < m; ++k) {
-    const double t = double(k) / m;
-    last = dcel.split_edge(last, Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-  }
+  for (std::uint32_t k = 1; k < m; ++k) last = dcel.split_edge(last, chord_point(p, q, k, m));
   return last;
 }
 

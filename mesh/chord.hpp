@@ -18,6 +18,15 @@ inline constexpr const char* kLineAttribute = "line";
   return 0x80000000u | (h.idx() >> 1);
 }
 
+/// Node k (0..m) of a chord p -> q of m segments, exactly as subdivide_chord_edge places it
+/// (the same double expression, so exact tests on it predict the built geometry).
+[[nodiscard]] inline Point2 chord_point(Point2 p, Point2 q, std::uint32_t k, std::uint32_t m) {
+  if (k == 0) return p;
+  if (k == m) return q;
+  const double t = double(k) / m;
+  return Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+}
+
 /// Splits the straight edge of h into m equal pieces (m − 1 new nodes, evenly spaced from
 /// origin(h)) and gives all pieces, both sides, the line id chord_line_id(h). Returns the
 /// last piece (the one ending at the old target(h)); h stays the first piece. O(m).

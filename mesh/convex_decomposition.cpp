@@ -209,6 +209,7 @@ class Decomposer {
     if (reflex(g) && splits_below_180(cu, cv.at)) cost -= kReflexPairBonus;
     if (!(cost < best.cost)) return false;
     if (!edges_.segment_clear(cv.at, cu.at, d_.origin(c), d_.origin(g))) return false;
+    if (!pieces_valid(cv, cu, d_.origin(c), d_.origin(g), m, false, nullptr)) return false;
     best = Candidate{cost, g, false, 0.0, m};
     return true;
   }
@@ -286,9 +287,42 @@ class Decomposer {
         if (d_.origin(g) != d_.origin(c)) evaluate_node(c, cv, g, best);
       });
     }
-    if (!best.found()) fail(d_.origin(c), "no valid chord for a reflex corner");
+    if (!best.found()) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "no valid chord for a reflex corner (half-edge " << c.idx() << ", prev (" << cv.prev.x
+         << ", " << cv.prev.y << "), next (" << cv.next.x << ", " << cv.next.y << "), face size "
+         << d_.face_size(f) << ")";
+      fail(d_.origin(c), os.str());
+    }
     const HalfedgeId g = best.ray ? split_for_ray(best) : best.target;
     commit_chord(c, g, best.m);
+  }
+
+  /// Exact checks of the chord as it will be built: its m − 1 sub-nodes are rounded, so the
+  /// straight segment's tests do not cover them. The first and last pieces must still leave
+  /// both ends inside their wedges (split below 180° at a reflex start when `resolve`), and no
+  /// piece may touch an edge (or, for a ray target, the three planned pieces of the hit edge).
+  [[nodiscard]] bool pieces_valid(const Corner& cv, const Corner& cu, NodeId nv, NodeId nu,
+                                  std::uint32_t m, bool resolve, const RaySplit* ray,
+                                  std::uint32_t skip_edge = kNoTag) const {
+    if (m == 1) return true;
+    const Point2 first = chord_point(cv.at, cu.at, 1, m),
+                 last = chord_point(cv.at, cu.at, m - 1, m);
+    if (resolve ? !splits_below_180(cv, first) : !in_open_wedge(cv, first)) return false;
+    if (!in_open_wedge(cu, last)) return false;
+    for (std::uint32_t k = 0; k < m; ++k) {
+      const Point2 a = chord_point(cv.at, cu.at, k, m), b = chord_point(cv.at, cu.at, k + 1, m);
+      if (!edges_.segment_clear(a, b, k == 0 ? nv : NodeId{}, k + 1 == m ? nu : NodeId{},
+                                skip_edge))
+        return false;
+      if (ray && geometry::segments_intersect(a, b, ray->far_a, ray->far_b)) return false;
+      if (ray && k + 1 < m &&
+          (geometry::segments_intersect(a, b, ray->corner.prev, ray->at) ||
+           geometry::segments_intersect(a, b, ray->at, ray->corner.next)))
+        return false;
+    }
+    return true;
   }
 
   void evaluate_node(HalfedgeId c, const Corner& cv, HalfedgeId g, Candidate& best) const {
@@ -305,6 +339,7 @@ class Decomposer {
     cost += opt_.weights.balance * balance(f, side_area2(c, g, nullptr), side_area2(g, c, nullptr));
     if (!(cost < best.cost)) return;
     if (!edges_.segment_clear(cv.at, cu.at, d_.origin(c), d_.origin(g))) return;
+    if (!pieces_valid(cv, cu, d_.origin(c), d_.origin(g), m, true, nullptr)) return;
     best = Candidate{cost, g, false, 0.0, m};
   }
 
@@ -367,6 +402,7 @@ class Decomposer {
     if (!(cost < best.cost)) return true;
     if (!edges_.segment_clear(cv.at, r.at, d_.origin(c), NodeId{}, edge_of(e))) return false;
     if (geometry::segments_intersect(cv.at, r.at, r.far_a, r.far_b)) return false;
+    if (!pieces_valid(cv, cu, d_.origin(c), NodeId{}, m, true, &r, edge_of(e))) return false;
     best = Candidate{cost, e, true, s, m};
     return true;
   }

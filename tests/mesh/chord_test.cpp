@@ -28,7 +28,9 @@ TEST(ParityChordCount, AlwaysMatchesParity) {
       const std::uint32_t m = parity_chord_count(len, 0.7, n1);
       EXPECT_GE(m, 1u);
       EXPECT_EQ(m % 2, n1 % 2);
-      if (len / 0.7 >= 1.0) EXPECT_LE(std::abs(len / 0.7 - m), 1.0 + 1e-12);  // else m is 1 or 2
+      if (len / 0.7 >= 1.0) {  // below, m is 1 or 2
+        EXPECT_LE(std::abs(len / 0.7 - m), 1.0 + 1e-12);
+      }
     }
 }
 

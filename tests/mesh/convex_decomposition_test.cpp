@@ -145,6 +145,19 @@ TEST(DecomposeConvex, EveryDataPolygonAtTwoSizes) {
   }
 }
 
+TEST(DecomposeConvex, SweepOfSizes) {
+  // Coarse sizes (a above most edges) and fine ones: rounded chord sub-nodes once left a
+  // reflex corner by a hair at norway n = 2e5; every size must give the same guarantees.
+  for (const auto& file : data_files()) {
+    const Polygon poly = geometry::load_polygon(file);
+    const double area = geometry::signed_area(poly);
+    for (double n : {20.0, 77.0, 300.0, 3000.0, 30000.0})
+      run(poly, std::sqrt(area / n), file + " n=" + std::to_string(int(n)));
+  }
+  const Polygon norway = geometry::load_polygon(QUADRA_TEST_DATA_DIR "/norway.poly.txt");
+  run(norway, std::sqrt(geometry::signed_area(norway) / 2e5), "norway n=2e5");
+}
+
 TEST(DecomposeConvex, ConvexPolygonGetsNoChord) {
   const Polygon sq{ring({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), {}};
   Dcel d = make_boundary_dcel(sq, subdivide_boundary(sq, 0.1));
