@@ -205,12 +205,14 @@ QualityReport mesh_quality(const QuadMesh& mesh) {
   r.edge_ratio = summarize(er, {1.0, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0, 100.0});
   r.eta = summarize(eta, edges_range(0.0, 1.0, 10));
   {
-    const double mean = r.quads ? std::abs(r.area.mean) : 0.0;
-    std::vector<double> rel = {0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 4.0, 1e300};
+    double sum = 0.0;
+    for (double a : area) sum += a;
+    const double mean = area.empty() ? 0.0 : std::abs(sum / double(area.size()));
+    std::vector<double> rel = {0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 4.0, kInf};
     if (mean > 0.0)
       for (double& e : rel) e *= mean;
     else
-      rel = {0.0, 1e300};
+      rel = {0.0, kInf};
     r.area = summarize(area, rel);
   }
 

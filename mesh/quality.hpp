@@ -92,7 +92,7 @@ struct QualityReport {
   MetricSummary edge_ratio;       ///< bins: 1, 1.1, 1.25, 1.5, 2, 3, 5, 10, 100
   MetricSummary eta;              ///< bins: 10 of width 0.1 on [0, 1]
   MetricSummary area;             ///< signed area; bins: area / mean area at 0, .25, .5, .75,
-                                  ///< 1, 1.5, 2, 4, 1e300 (relative to this mesh's mean)
+                                  ///< 1, 1.5, 2, 4, inf (times this mesh's mean area)
   /// Interior nodes: nodes used by a quad and not on a boundary edge, where a boundary edge is
   /// an edge used by exactly one quad (meshcheck's definition; for a mesh from to_quad_mesh
   /// these are exactly the boundary segments).

@@ -147,6 +147,8 @@ TEST(MeshQuality, GridIsPerfect) {
   EXPECT_EQ(r.valence_histogram.at(4), 6u);
   EXPECT_EQ(r.scaled_jacobian.histogram.counts.back(), 12u);  // all in [0.9, 1]
   EXPECT_DOUBLE_EQ(r.angles_in_45_135, 1.0);
+  EXPECT_EQ(r.area.histogram.counts.at(4), 12u);  // [1, 1.5) × mean area
+  EXPECT_EQ(r.area.histogram.edges.at(4), 1.0);
 }
 
 TEST(MeshQuality, IrregularFractionKnown) {
