@@ -1,21 +1,133 @@
-// quadra mesh — placeholder until its issue lands.
+// quadra mesh POLYGON -a SIZE -o OUT: the direct all-quad mesher from the command line.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <chrono>
+#include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "apps/commands.hpp"
+#include "geometry/input_error.hpp"
+#include "geometry/polygon_io.hpp"
+#include "geometry/validate.hpp"
+#include "mesh/io/atomic_file.hpp"
+#include "mesh/io/msh_writer.hpp"
+#include "mesh/io/svg_writer.hpp"
+#include "mesh/io/vtu_writer.hpp"
+#include "mesh/quad_mesher.hpp"
+#include "mesh/quality.hpp"
 
 namespace quadra::apps {
 
+namespace {
+
+/// What the user asked for on the command line.
+struct MeshArgs {
+  std::string polygon;
+  double size = 0.0;
+  std::string output;
+  std::string weights;
+  bool no_smooth = false;
+  std::string stats;
+  std::uint64_t max_elements = mesh::MeshOptions{}.max_elements;
+};
+
+/// Parses "c1,c2,c3,c4" into cost weights; each a finite number >= 0.
+mesh::CostWeights parse_weights(const std::string& text) {
+  mesh::CostWeights w;
+  if (text.empty()) return w;
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string tok;
+  while (std::getline(in, tok, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(tok, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != tok.size() || !std::isfinite(x) || x < 0.0)
+      throw geometry::InputError("--weights: '" + tok + "' is not a finite number >= 0");
+    v.push_back(x);
+  }
+  if (v.size() != 4)
+    throw geometry::InputError("--weights: expected 4 comma-separated numbers c1,c2,c3,c4, got " +
+                               std::to_string(v.size()));
+  return {v[0], v[1], v[2], v[3]};
+}
+
+/// Writes the mesh in the format that the extension of path names.
+void write_output(const std::filesystem::path& path, const mesh::QuadMesh& quads) {
+  const std::string ext = path.extension().string();
+  if (ext == ".msh") return mesh::write_msh(path, quads);
+  if (ext == ".vtu") return mesh::write_vtu(path, quads);
+  if (ext == ".svg" || ext == ".png" || ext == ".pdf") return mesh::write_mesh_picture(path, quads);
+  throw geometry::InputError("-o " + path.string() +
+                             ": unknown extension (use .msh, .vtu, .svg, .png or .pdf)");
+}
+
+/// The figures of STATS.json.
+nlohmann::json stats_json(const mesh::MeshResult& result) {
+  const mesh::QualityReport q = mesh::mesh_quality(result.mesh);
+  nlohmann::json seconds = {{"total", result.times.total()}};
+  for (const auto& [name, t] : result.times.stages) seconds[name] = t;
+  return {{"quads", result.mesh.quads.size()},
+          {"nodes", result.mesh.nodes.size()},
+          {"triangles", 0},
+          {"invalid", q.invalid},
+          {"sj_min", q.scaled_jacobian.min},
+          {"sj_p01", q.scaled_jacobian.p01},
+          {"sj_mean", q.scaled_jacobian.mean},
+          {"eta_min", q.eta.min},
+          {"eta_mean", q.eta.mean},
+          {"angle_min", q.min_angle.min},
+          {"angle_max", q.max_angle.max},
+          {"edge_ratio_max", q.edge_ratio.max},
+          {"irregular_fraction", q.irregular_fraction},
+          {"seconds", seconds}};
+}
+
+int run_mesh(const MeshArgs& args) {
+  const geometry::ValidationReport report = geometry::validate(geometry::read_polygon(args.polygon));
+  mesh::MeshOptions options;
+  options.size = args.size;
+  options.weights = parse_weights(args.weights);
+  options.smooth = !args.no_smooth;
+  options.max_elements = args.max_elements;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto progress = [tty](const std::string& stage) {
+    if (tty) std::cerr << "\rquadra mesh: " << stage << "...        " << std::flush;
+  };
+  const mesh::MeshResult result = mesh::mesh_polygon(report.polygon, options, progress);
+  if (tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
+  write_output(args.output, result.mesh);
+  if (!args.stats.empty())
+    mesh::io::write_file_atomically(args.stats, [&](std::ostream& out) {
+      out << stats_json(result).dump(2) << "\n";
+    });
+  std::cout << args.output << ": " << result.mesh.quads.size() << " quads, "
+            << result.mesh.nodes.size() << " nodes, " << result.times.total() << " s\n";
+  return 0;
+}
+
+}  // namespace
+
 void add_mesh_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("mesh", "not implemented yet");
-  cmd->allow_extras();
-  cmd->callback([&action] {
-    action = [] {
-      std::cerr << "quadra mesh: not implemented yet\n";
-      return 2;
-    };
-  });
+  auto args = std::make_shared<MeshArgs>();
+  auto* cmd = app.add_subcommand("mesh", "Mesh a polygon into quadrilaterals only");
+  cmd->add_option("polygon", args->polygon, "Polygon file (.poly.txt, .poly, .geojson)")->required();
+  cmd->add_option("-a,--size", args->size, "Element size a (polygon units)")->required();
+  cmd->add_option("-o,--output", args->output, "Output: .msh, .vtu, .svg, .png or .pdf")->required();
+  cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
+  cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
+  cmd->add_option("--stats", args->stats, "Write quality figures and timings as JSON");
+  cmd->add_option("--max-elements", args->max_elements, "Refuse sizes giving more quads than this");
+  cmd->callback([args, &action] { action = [args] { return run_mesh(*args); }; });
 }
 
 }  // namespace quadra::apps

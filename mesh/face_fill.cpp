@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mesh/chord.hpp"
 #include "mesh/fill_plan.hpp"
 #include "mesh/quad_templates.hpp"
 #include "mesh/ring_fan_fill.hpp"
@@ -26,21 +27,39 @@ namespace {
   throw std::logic_error(msg.str());
 }
 
-/// Throws unless the ring is even, >= 4 nodes, convex (flat nodes allowed, no spikes) and turns
-/// once around (a polygon with only left turns that winds twice is rejected).
+/// Nodes of f that are flat by construction: both half-edges on one construction line
+/// (kLineAttribute), so a clockwise turn there is a rounding error of the Steiner node's place.
+std::vector<bool> flat_by_construction(Dcel& dcel, FaceId f) {
+  const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  const std::vector<HalfedgeId> hs = dcel.face_halfedges(f);
+  std::vector<bool> flat(hs.size());
+  for (std::size_t i = 0; i < hs.size(); ++i) {
+    const std::uint32_t in = line[hs[(i + hs.size() - 1) % hs.size()]], out = line[hs[i]];
+    flat[i] = in != kNoTag && in == out;
+  }
+  return flat;
+}
+
+/// Throws unless the ring is even, >= 4 nodes, without zero-angle spikes, turns once around,
+/// and is convex or at least star-shaped about a point found strictly inside every edge's left
+/// half-plane (slightly reflex nodes come from rounded chord sub-nodes upstream; every plan is
+/// checked exactly anyway, and the fallback's proof needs only such a point).
 void check_fillable(FaceId f, const std::vector<Point2>& ring) {
   const std::size_t n = ring.size();
   if (n < 4 || n % 2 != 0) fail(f, ring, std::to_string(n) + " nodes, need an even number >= 4");
   double turning = 0.0;
+  std::size_t reflex = n;
   for (std::size_t i = 0; i < n; ++i) {
     const Point2 &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
     const int o = exact_orientation(a, b, c);
-    if (o < 0) fail(f, ring, "reflex node " + std::to_string(i));
+    if (o < 0 && reflex == n) reflex = i;
     if (o == 0 && !strictly_between(a, b, c)) fail(f, ring, "degenerate node " + std::to_string(i));
     const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
     turning += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
   }
   if (turning > 3.0 * std::numbers::pi) fail(f, ring, "boundary winds more than once");
+  if (reflex < n && !strict_interior_point(ring))
+    fail(f, ring, "reflex node " + std::to_string(reflex) + ", face not star-shaped");
 }
 
 bool is_strictly_convex_quad(const std::vector<Point2>& r) {
@@ -61,7 +80,7 @@ FillPlan choose_plan(const std::vector<Point2>& ring) {
 
 void fill_face(Dcel& dcel, FaceId f, double /*a*/) {
   const std::vector<Point2> ring = face_points(dcel, f);
-  check_fillable(f, ring);
+  check_fillable(f, ring, flat_by_construction(dcel, f));
   if (is_strictly_convex_quad(ring)) return;
   FillPlan plan;
   try {

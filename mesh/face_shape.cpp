@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "geometry/predicates.hpp"
+#include "mesh/chord.hpp"
 
 namespace quadra::mesh {
 
@@ -22,7 +23,8 @@ double interior_angle(Point2 a, Point2 b, Point2 c) {
 
 }  // namespace
 
-FaceShape face_shape(const Dcel& dcel, FaceId f) {
+FaceShape face_shape(Dcel& dcel, FaceId f) {
+  const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
   FaceShape s;
   s.halfedges = dcel.face_halfedges(f);
   const std::size_t n = s.halfedges.size();
@@ -32,9 +34,10 @@ FaceShape face_shape(const Dcel& dcel, FaceId f) {
   s.angle.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Point2 a = s.points[(i + n - 1) % n], b = s.points[i], c = s.points[(i + 1) % n];
-    s.turn[i] = geometry::orientation(a, b, c);
+    const std::uint32_t in = line[s.halfedges[(i + n - 1) % n]], out = line[s.halfedges[i]];
+    s.turn[i] = in != kNoTag && in == out ? 0 : geometry::orientation(a, b, c);
     s.angle[i] = s.turn[i] == 0 ? 180.0 : interior_angle(a, b, c);
-    if (s.turn[i] > 0 && s.angle[i] < kCornerAngleDegrees) s.corners.push_back(std::uint32_t(i));
+    if (s.turn[i] > 0 && s.angle[i] < kCornerAngleDeg) s.corners.push_back(std::uint32_t(i));
     s.area += 0.5 * (b.x * c.y - c.x * b.y);
   }
   return s;

@@ -4,28 +4,27 @@
 #include <vector>
 
 #include "mesh/dcel.hpp"
+#include "mesh/structured_fill.hpp"  // kCornerAngleDeg: one notion of corner for split and fill
 
 namespace quadra::mesh {
 
-/// Interior angle (degrees) below which a node counts as a corner of a patch; nodes between
-/// this and 180° are "flat-ish" and sit on a side. A structural choice, not a validity test.
-inline constexpr double kCornerAngleDegrees = 155.0;
 
 /// A snapshot of a face's outer cycle with per-node geometry.
 struct FaceShape {
   std::vector<HalfedgeId> halfedges;  ///< cycle, halfedges[i] leaves node i
   std::vector<Point2> points;         ///< points[i] = origin of halfedges[i]
-  std::vector<int> turn;              ///< exact orientation(prev, cur, next): +1 convex, 0 flat, -1 reflex
+  std::vector<int> turn;  ///< exact orientation(prev, cur, next): +1 convex, 0 flat, -1 reflex
   std::vector<double> angle;          ///< interior angle at node i, degrees
-  std::vector<std::uint32_t> corners;  ///< indices with angle < kCornerAngleDegrees, ascending
+  std::vector<std::uint32_t> corners;  ///< indices with angle < kCornerAngleDeg, ascending
   double area = 0.0;                  ///< signed area (> 0 for a bounded face)
 
   /// Number of nodes (= half-edges) of the cycle.
   [[nodiscard]] std::uint32_t size() const { return std::uint32_t(points.size()); }
 };
 
-/// Reads face f of dcel into a FaceShape; O(size f).
-FaceShape face_shape(const Dcel& dcel, FaceId f);
+/// Reads face f of dcel into a FaceShape; O(size f). A node whose two half-edges lie on the
+/// same construction line (kLineAttribute) is flat by construction: turn 0, angle 180°.
+FaceShape face_shape(Dcel& dcel, FaceId f);
 
 /// Sub-edge counts of the sides between consecutive corners (side j runs from corners[j] to
 /// corners[j + 1 mod k]); empty when the face has fewer than 2 corners.

@@ -82,14 +82,14 @@ bool piece_is_structured(const FaceShape& s, std::uint32_t i, std::uint32_t j, s
   std::vector<std::uint32_t> pos;  // positions along the piece boundary, in sub-edges
   const std::uint32_t len = (j + n - i) % n;
   // Angle at i inside this piece: between the chord (i -> j) and the edge i -> i+1.
-  if (piece_angle(s, i, j) < kCornerAngleDegrees) pos.push_back(0);
+  if (piece_angle(s, i, j) < kCornerAngleDeg) pos.push_back(0);
   for (std::uint32_t k = 1; k < len; ++k) {
     const std::uint32_t node = (i + k) % n;
-    if (s.turn[node] > 0 && s.angle[node] < kCornerAngleDegrees) pos.push_back(k);
+    if (s.turn[node] > 0 && s.angle[node] < kCornerAngleDeg) pos.push_back(k);
   }
   // Angle at j inside this piece: between the edge j -> j-1 and the chord j -> i.
   const Point2 back = s.points[(j + n - 1) % n];
-  if (angle_between(sub(back, s.points[j]), sub(s.points[i], s.points[j])) < kCornerAngleDegrees)
+  if (angle_between(sub(back, s.points[j]), sub(s.points[i], s.points[j])) < kCornerAngleDeg)
     pos.push_back(len);
   if (pos.size() != 4) return false;
   const std::uint32_t total = len + m;
@@ -226,32 +226,19 @@ std::array<FaceId, 3> apply_y(Dcel& dcel, FaceId f, const FaceShape& s, const YS
   const HalfedgeId h0 = s.halfedges[y.foot[0]], h1 = s.halfedges[y.foot[1]];
   const HalfedgeId h2 = s.halfedges[y.foot[2]];
   // Chord from foot0 to foot1 (one segment), then bend it at the centre.
-  const FaceId g = dcel.split_face(f, h0, h1);
-  // The new face g holds the half-edge foot0 -> foot1 followed by h1 ... ; find it.
-  HalfedgeId chord = dcel.prev(h1);
+  const FaceId g = dcel.split_face(f, h0, h1);  // g: foot0 -> foot1, h1 ... prev(h0)
+  const HalfedgeId chord = dcel.prev(h1);
   const HalfedgeId second = dcel.split_edge(chord, y.centre);  // centre -> foot1
-  // foot2 lies on f's side (the cycle h0 ... prev(h1) stays with ... ) — locate the face of h2.
-  const FaceId f2 = dcel.face_of(h2);
-  // The half-edge leaving the centre inside f2.
-  HalfedgeId from_centre = dcel.face_of(second) == f2 ? second : dcel.twin(chord);
-  const FaceId g2 = dcel.split_face(f2, from_centre, h2);
-  // Subdivide the three spokes: centre -> foot1, centre -> foot0, centre -> foot2.
-  auto subdivide = [&](HalfedgeId h, std::uint32_t m) {
-    const Point2 p = dcel.point(dcel.origin(h)), q = dcel.point(dcel.target(h));
-    for (std::uint32_t k = m - 1; k >= 1; --k) {
-      const double t = double(k) / double(m);
-      dcel.split_edge(h, {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-    }
-  };
+  // g holds foot0 -> centre -> foot1, h1 ... prev(h0), so foot2 (on side 2) is in g too.
+  const FaceId g2 = dcel.split_face(g, second, h2);
+  // Subdivide the three spokes (centre -> foot j) on their own construction lines.
   const NodeId centre = dcel.origin(second);
-  // Find the spoke half-edges leaving the centre towards each foot.
-  HalfedgeId to_foot[3];
+  std::array<HalfedgeId, 3> to_foot;
   dcel.for_each_outgoing(centre, [&](HalfedgeId h) {
-    const NodeId t = dcel.target(h);
     for (int j = 0; j < 3; ++j)
-      if (t == dcel.origin(s.halfedges[y.foot[j]])) to_foot[j] = h;
+      if (dcel.target(h) == dcel.origin(s.halfedges[y.foot[j]])) to_foot[j] = h;
   });
-  for (int j = 0; j < 3; ++j) subdivide(to_foot[j], y.spoke[j]);
+  for (int j = 0; j < 3; ++j) subdivide_chord_edge(dcel, to_foot[j], y.spoke[j]);
   return {f, g, g2};
 }
 
