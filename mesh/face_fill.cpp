@@ -44,7 +44,9 @@ std::vector<bool> flat_by_construction(Dcel& dcel, FaceId f) {
 /// and is convex or at least star-shaped about a point found strictly inside every edge's left
 /// half-plane (slightly reflex nodes come from rounded chord sub-nodes upstream; every plan is
 /// checked exactly anyway, and the fallback's proof needs only such a point).
-void check_fillable(FaceId f, const std::vector<Point2>& ring) {
+/// Reflex nodes flat by construction (flat[i]) are tolerated even without such a point: the
+/// exact checks of every plan still decide (and the fallback then throws if it has no point).
+void check_fillable(FaceId f, const std::vector<Point2>& ring, const std::vector<bool>& flat) {
   const std::size_t n = ring.size();
   if (n < 4 || n % 2 != 0) fail(f, ring, std::to_string(n) + " nodes, need an even number >= 4");
   double turning = 0.0;
@@ -52,7 +54,7 @@ void check_fillable(FaceId f, const std::vector<Point2>& ring) {
   for (std::size_t i = 0; i < n; ++i) {
     const Point2 &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
     const int o = exact_orientation(a, b, c);
-    if (o < 0 && reflex == n) reflex = i;
+    if (o < 0 && reflex == n && !(i < flat.size() && flat[i])) reflex = i;
     if (o == 0 && !strictly_between(a, b, c)) fail(f, ring, "degenerate node " + std::to_string(i));
     const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
     turning += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);

@@ -83,6 +83,21 @@ FillPlan assemble(const std::vector<Point2>& ring, const FillPlan& inner) {
   return plan;
 }
 
+/// Mean of the nodes turning by more than 10° (clearly corners, not rounded flat nodes).
+std::optional<Point2> sharp_corner_mean(const std::vector<Point2>& ring) {
+  const std::size_t n = ring.size();
+  Point2 sum{};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
+    const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+    if (std::atan2(ux * vy - uy * vx, ux * vx + uy * vy) > 10.0 * 3.14159265358979 / 180.0)
+      sum.x += b.x, sum.y += b.y, ++k;
+  }
+  if (k < 3) return std::nullopt;
+  return Point2{sum.x / double(k), sum.y / double(k)};
+}
+
 }  // namespace
 
 std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring) {
@@ -99,6 +114,7 @@ std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring) {
   }
   std::vector<Point2> tries;
   if (k > 0) tries.push_back({corners.x / double(k), corners.y / double(k)});
+  if (auto sharp = sharp_corner_mean(ring)) tries.push_back(*sharp);
   if (a2 > 0.0) tries.push_back({cx / (3.0 * a2), cy / (3.0 * a2)});
   tries.push_back(all);
   for (const Point2& c : tries)

@@ -8,7 +8,9 @@
 
 namespace quadra::mesh {
 
-/// A point strictly inside a convex ring (exact check against every edge), or std::nullopt.
+/// A point strictly left of every edge line of the ring (exact check), i.e. in the open kernel:
+/// tried are the mean of the strictly convex corners, of the sharp corners, the area centroid and
+/// the vertex mean. std::nullopt if none qualifies.
 std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring);
 
 /// Quads (ladder of diagonals) of a strictly convex polygon with an even number of vertices,
@@ -16,9 +18,10 @@ std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring);
 std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
                                    const std::vector<std::uint32_t>& v);
 
-/// The ring-and-ladder plan of a convex ring with an even number >= 4 of nodes (flat nodes
-/// allowed): every variant tried is checked exactly and the best kept; the circle ring is valid
-/// by construction. Throws std::logic_error if no variant passes the exact check.
+/// The ring-and-ladder plan of a ring with an even number >= 4 of nodes, convex (flat nodes
+/// allowed) or star-shaped about strict_interior_point (the proof needs only that point): every
+/// variant tried is checked exactly and the best kept; the circle ring is valid by construction.
+/// Throws std::logic_error if no variant passes the exact check.
 FillPlan ring_fan_plan(const std::vector<Point2>& ring);
 
 }  // namespace quadra::mesh

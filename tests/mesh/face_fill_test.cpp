@@ -230,10 +230,25 @@ TEST(FaceFill, LargeStructuredGridIsFast) {
   EXPECT_EQ(d.check_invariants(), "");
 }
 
+TEST(FaceFill, StarShapedFaceWithSlightlyReflexChordNodes) {
+  // From the pipeline: a chord's rounded sub-nodes make nodes reflex by one rounding error.
+  fill({{0.5, 0.34999999999999998},
+        {0.5, 0.40000000000000002},
+        {0.5, 0.45000000000000001},
+        {0.5, 0.5},
+        {0.46153846153846156, 0.46250000000000002},
+        {0.42307692307692307, 0.42499999999999999},
+        {0.38461538461538464, 0.38750000000000001},
+        {0.34615384615384615, 0.34999999999999998},
+        {0.39743589743589747, 0.34999999999999998},
+        {0.44871794871794873, 0.34999999999999998}});
+}
+
 TEST(FaceFill, RejectsOddAndReflexFaces) {
   Dcel odd = Dcel::from_rings({{{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}});
   EXPECT_THROW(fill_face(odd, FaceId{0}, 1.0), std::logic_error);
-  Dcel reflex = Dcel::from_rings({{{0, 0}, {2, 0}, {2, 2}, {1, 0.5}, {0, 2}, {0, 1}}});
+  Dcel reflex =
+      Dcel::from_rings({{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 0.5}, {1, 3}, {0, 3}}});
   try {
     fill_face(reflex, FaceId{0}, 1.0);
     FAIL() << "reflex face accepted";
