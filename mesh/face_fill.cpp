@@ -64,18 +64,31 @@ void check_fillable(FaceId f, const std::vector<Point2>& ring, const std::vector
     fail(f, ring, "reflex node " + std::to_string(reflex) + ", face not star-shaped");
 }
 
+/// Below this scaled Jacobian a strictly convex quad is "numerically flat": a float check (a
+/// reader, meshcheck) may see a 180° corner, so the next method is tried (the fallback splits
+/// such a corner by a ray to the centre). A quality choice, validity stays exact.
+constexpr double kRobustJacobian = 1e-9;
+
 bool is_strictly_convex_quad(const std::vector<Point2>& r) {
-  return r.size() == 4 && strictly_convex_quad(r[0], r[1], r[2], r[3]);
+  return r.size() == 4 && strictly_convex_quad(r[0], r[1], r[2], r[3]) &&
+         scaled_jacobian(r[0], r[1], r[2], r[3]) >= kRobustJacobian;
+}
+
+bool robust(const FillPlan& plan) {
+  return plan_is_valid(plan) && plan_min_scaled_jacobian(plan) >= kRobustJacobian;
 }
 
 /// The plan for a fillable ring: structured grid, template or fallback, first valid wins.
 FillPlan choose_plan(const std::vector<Point2>& ring) {
   if (auto corners = structured_corners(ring)) {
     FillPlan plan = structured_plan(ring, *corners);
-    if (plan_is_valid(plan)) return plan;
+    if (robust(plan)) return plan;
   }
-  if (auto plan = best_template_plan(ring)) return *plan;
-  return ring_fan_plan(ring);
+  auto plan = best_template_plan(ring);
+  if (plan && robust(*plan)) return *plan;
+  FillPlan ring_plan = ring_fan_plan(ring);
+  if (plan && plan_score(*plan) > plan_score(ring_plan)) return *plan;
+  return ring_plan;
 }
 
 }  // namespace

@@ -31,9 +31,9 @@ std::uint64_t undirected_key(std::uint32_t u, std::uint32_t v) {
 double corner_jacobian(const Point2& prev, const Point2& p, const Point2& next) {
   const double ax = next.x - p.x, ay = next.y - p.y;
   const double bx = prev.x - p.x, by = prev.y - p.y;
-  const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
-  if (la == 0.0 || lb == 0.0) return -1.0;
-  return (ax * by - ay * bx) / (la * lb);
+  const double l2 = (ax * ax + ay * ay) * (bx * bx + by * by);
+  if (!(l2 > 0.0)) return -1.0;
+  return (ax * by - ay * bx) / std::sqrt(l2);
 }
 
 /// Peeling state: the remaining face f, its boundary edges in plan terms, created nodes.
@@ -221,6 +221,12 @@ class Peeler {
 }  // namespace
 
 int exact_orientation(const Point2& a, const Point2& b, const Point2& c) {
+  // Shewchuk's orient2d stage-A filter (a proven bound: the sign is exact when it passes),
+  // else CGAL's filtered exact predicate. Guarded against overflow and underflow.
+  constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
+  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right, sum = std::abs(left) + std::abs(right);
+  if (sum < 1e300 && sum > 1e-280 && std::abs(det) >= kBound * sum) return det > 0 ? 1 : -1;
   return int(CGAL::orientation(to_cgal(a), to_cgal(b), to_cgal(c)));
 }
 
@@ -245,6 +251,16 @@ bool plan_is_valid(const FillPlan& plan) {
   });
 }
 
+double plan_min_scaled_jacobian(const FillPlan& plan) {
+  if (plan.quads.empty()) return -2.0;
+  double lo = 1.0;
+  for (const PlanQuad& q : plan.quads) {
+    const auto& p = plan.points;
+    lo = std::min(lo, scaled_jacobian(p[q[0]], p[q[1]], p[q[2]], p[q[3]]));
+  }
+  return lo;
+}
+
 double plan_score(const FillPlan& plan) {
   if (plan.quads.empty()) return -2.0;
   double lo = 1.0, sum = 0.0;
@@ -266,6 +282,9 @@ std::vector<Point2> face_points(const Dcel& dcel, FaceId f) {
 void apply_fill_plan(Dcel& dcel, FaceId f, const FillPlan& plan) {
   if (plan.quads.size() == 1 && plan.num_boundary == 4) return;
   Peeler(dcel, f, plan).run();
+  if (dcel.face_size(f) != 4)
+    throw std::logic_error("fill plan: face " + std::to_string(f.idx()) + " left with " +
+                           std::to_string(dcel.face_size(f)) + " edges");
 }
 
 }  // namespace quadra::mesh

@@ -34,6 +34,9 @@ double scaled_jacobian(const Point2& a, const Point2& b, const Point2& c, const 
 /// True if every quad of the plan is strictly convex (exact predicates).
 bool plan_is_valid(const FillPlan& plan);
 
+/// Minimum scaled Jacobian over the plan's quads (-2 for an empty plan).
+double plan_min_scaled_jacobian(const FillPlan& plan);
+
 /// Quality of a plan: minimum scaled Jacobian over its quads (+1e-3 × mean, a tie-breaker).
 double plan_score(const FillPlan& plan);
 

@@ -61,6 +61,13 @@ TEST(FaceFill, StrictlyConvexQuadIsLeftAlone) {
   EXPECT_EQ(d.num_nodes(), 4u);
 }
 
+TEST(FaceFill, NumericallyFlatQuadCornerIsSplit) {
+  // strictly convex exactly, but a corner of 180° − 1e-10°: filled by the ring (5 quads)
+  const Dcel d = fill({{0, 0}, {1, 0}, {2, 1e-12}, {0, 1}});
+  EXPECT_EQ(d.num_faces(), 5u);
+  EXPECT_GT(quality(d).first, 1e-3);
+}
+
 TEST(FaceFill, SquareWith8And12NodesIsAGrid) {
   EXPECT_EQ(fill(rectangle(2, 2, 2, 2)).num_faces(), 4u);
   const Dcel d = fill(rectangle(3, 3, 3, 3));
