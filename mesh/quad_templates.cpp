@@ -5,7 +5,9 @@
 // filled recursively (this covers the 1×2, 1×3, 1×4 strips, 2×3 grids, 4+8 and 6+6 splits).
 #include "mesh/quad_templates.hpp"
 
+#include <algorithm>
 #include <map>
+#include <tuple>
 
 namespace quadra::mesh {
 
@@ -115,12 +117,7 @@ class TemplateSearch {
   /// bound: the best min scaled Jacobian so far; a piece below it cannot win (pruned).
   Candidate split(const Cycle& poly, std::size_t i, std::size_t j, std::size_t m, double bound) {
     const std::size_t n = poly.size();
-    const Point2 a = pts_[poly[i]], b = pts_[poly[(i + j) % n]];
-    std::vector<std::uint32_t> inner;  // chord nodes from a towards b
-    for (std::size_t k = 1; k < m; ++k) {
-      const double t = double(k) / double(m);
-      inner.push_back(add_point({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}));
-    }
+    const std::vector<std::uint32_t> inner = chord_nodes(poly[i], poly[(i + j) % n], m);
     Cycle left, right;
     for (std::size_t k = 0; k <= j; ++k) left.push_back(poly[(i + k) % n]);
     left.insert(left.end(), inner.rbegin(), inner.rend());
@@ -136,8 +133,27 @@ class TemplateSearch {
     return l;
   }
 
+  /// The m − 1 interior nodes of the chord a -> b (in that order), shared by every piece that
+  /// uses the chord so that pieces repeat exactly and the memo finds them.
+  std::vector<std::uint32_t> chord_nodes(std::uint32_t a, std::uint32_t b, std::size_t m) {
+    const bool flip = b < a;
+    auto [it, fresh] = chords_.try_emplace({std::min(a, b), std::max(a, b), m});
+    if (fresh) {
+      const Point2 p = pts_[std::min(a, b)], q = pts_[std::max(a, b)];
+      for (std::size_t k = 1; k < m; ++k) {
+        const double t = double(k) / double(m);
+        it->second.push_back(add_point({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}));
+      }
+    }
+    std::vector<std::uint32_t> out = it->second;
+    if (flip) std::reverse(out.begin(), out.end());
+    return out;
+  }
+
   std::vector<Point2> pts_;
   std::map<Cycle, Candidate> memo_;
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::size_t>, std::vector<std::uint32_t>>
+      chords_;
 };
 
 /// The plan of a candidate, keeping only the interior points its quads use.

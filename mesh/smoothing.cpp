@@ -5,7 +5,8 @@
 //    diagonal neighbours, CCW), rotate P about V onto the bisector of the link angle at V; T_a is
 //    the mean of these rotated positions;
 //  * target T_l: the mean of the edge neighbours (plain Laplacian).
-// Candidates T_a, (P + T_a)/2, T_l, (P + T_l)/2 are tried in that order; the first is accepted
+//  * an ascent step on (worst + mean/10 incident scaled Jacobian), by central differences.
+// Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
 // if every incident quad stays strictly convex (exact orientation of all corners) and the
 // incident quads' minimum scaled Jacobian does not decrease (when it stays equal, their sum must
 // increase, so a sweep never cycles). Sweeps in node id order; stops early if nothing moved.
@@ -90,26 +91,54 @@ Point2 laplacian_target(const Dcel& dcel, const std::vector<Wedge>& ws) {
   return {t.x / double(ws.size()), t.y / double(ws.size())};
 }
 
-Point2 halfway(const Point2& a, const Point2& b) { return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; }
+Point2 towards(const Point2& a, const Point2& b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
 
 bool better(const LocalQuality& now, const LocalQuality& old) {
   if (!now.valid || now.min_sj < old.min_sj) return false;
   return now.min_sj > old.min_sj || now.sum_sj > old.sum_sj;
 }
 
-/// Tries the candidates for one node; returns true if it moved.
+/// Objective of the ascent step: worst incident scaled Jacobian plus a tenth of their mean.
+double objective(const LocalQuality& q, std::size_t n) {
+  return q.valid ? q.min_sj + 0.1 * q.sum_sj / double(n) : -10.0;
+}
+
+/// Ascent direction of the objective by central differences, scaled to the local edge length.
+Point2 ascent_target(const Dcel& dcel, const Point2& p, const std::vector<Wedge>& ws) {
+  double len = 0.0;
+  for (const Wedge& w : ws) len += std::hypot(dcel.point(w[0]).x - p.x, dcel.point(w[0]).y - p.y);
+  len /= double(ws.size());
+  const double h = 1e-4 * len;
+  auto f = [&](double dx, double dy) {
+    return objective(local_quality(dcel, {p.x + dx, p.y + dy}, ws), ws.size());
+  };
+  const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
+  if (!(g > 0.0)) return p;
+  return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
+}
+
+/// Tries the candidates for one node; returns true if it moved. Candidates: the angle-based
+/// and Laplacian targets, then an ascent step, each with backtracking (1, 1/2, 1/4, 1/8).
 bool smooth_node(Dcel& dcel, NodeId n, const std::vector<Wedge>& ws) {
   const Point2 p = dcel.point(n);
   const LocalQuality old = local_quality(dcel, p, ws);
-  const Point2 ta = angle_target(dcel, p, ws), tl = laplacian_target(dcel, ws);
-  for (const Point2& cand : {ta, halfway(p, ta), tl, halfway(p, tl)}) {
-    if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
-    if (better(local_quality(dcel, cand, ws), old)) {
-      dcel.set_point(n, cand);
-      return true;
+  const Point2 targets[] = {angle_target(dcel, p, ws), laplacian_target(dcel, ws)};
+  auto try_towards = [&](const Point2& target) {
+    for (double t : {1.0, 0.5, 0.25, 0.125}) {
+      const Point2 cand = towards(p, target, t);
+      if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
+      if (better(local_quality(dcel, cand, ws), old)) {
+        dcel.set_point(n, cand);
+        return true;
+      }
     }
-  }
-  return false;
+    return false;
+  };
+  for (const Point2& target : targets)
+    if (try_towards(target)) return true;
+  return try_towards(ascent_target(dcel, p, ws));
 }
 
 }  // namespace

@@ -1,0 +1,122 @@
+// smooth: interior nodes only, validity kept, quality of distorted meshes improves.
+#include "mesh/smoothing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "mesh/face_fill.hpp"
+#include "mesh/fill_test_util.hpp"
+
+namespace quadra::mesh {
+namespace {
+
+using testing::expect_valid_quad_mesh;
+using testing::live_faces;
+using testing::quality;
+
+std::vector<Point2> square_ring(int n) {
+  std::vector<Point2> ring;
+  const double h = 1.0 / n;
+  for (int i = 0; i < n; ++i) ring.push_back({i * h, 0.0});
+  for (int i = 0; i < n; ++i) ring.push_back({1.0, i * h});
+  for (int i = n; i > 0; --i) ring.push_back({i * h, 1.0});
+  for (int i = n; i > 0; --i) ring.push_back({0.0, i * h});
+  return ring;
+}
+
+bool all_convex(const Dcel& d) {
+  for (FaceId f : live_faces(d)) {
+    const auto p = face_points(d, f);
+    if (!strictly_convex_quad(p[0], p[1], p[2], p[3])) return false;
+  }
+  return true;
+}
+
+/// Moves every interior node (id >= ring size) randomly by up to `amp`, keeping validity.
+void perturb(Dcel& d, std::size_t ring_size, double amp, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amp, amp);
+  for (std::uint32_t i = std::uint32_t(ring_size); i < d.node_capacity(); ++i) {
+    const Point2 old = d.point(NodeId{i});
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      d.set_point(NodeId{i}, {old.x + u(rng), old.y + u(rng)});
+      if (all_convex(d)) break;
+      d.set_point(NodeId{i}, old);
+    }
+  }
+}
+
+Dcel filled(const std::vector<Point2>& ring) {
+  Dcel d = Dcel::from_rings({ring});
+  fill_face(d, FaceId{0}, 1.0);
+  return d;
+}
+
+TEST(Smoothing, PerturbedGridImprovesAndStaysValid) {
+  const auto ring = square_ring(10);
+  Dcel d = filled(ring);
+  perturb(d, ring.size(), 0.04, 7);
+  ASSERT_TRUE(all_convex(d));
+  const auto [min0, mean0] = quality(d);
+  smooth(d, 20);
+  expect_valid_quad_mesh(d, ring);
+  const auto [min1, mean1] = quality(d);
+  RecordProperty("quality", std::to_string(min0) + "/" + std::to_string(mean0) + " -> " +
+                                std::to_string(min1) + "/" + std::to_string(mean1));
+  EXPECT_GT(min1, min0);
+  EXPECT_GT(mean1, mean0 + 0.05) << "mean " << mean0 << " -> " << mean1;
+  EXPECT_GT(min1, 0.8) << "min " << min0 << " -> " << min1;
+}
+
+TEST(Smoothing, PerfectGridStaysPerfect) {
+  const auto ring = square_ring(6);
+  Dcel d = filled(ring);
+  smooth(d, 5);
+  expect_valid_quad_mesh(d, ring);
+  EXPECT_NEAR(quality(d).first, 1.0, 1e-12);
+}
+
+TEST(Smoothing, FallbackMeshDoesNotGetWorse) {
+  std::vector<Point2> ring;
+  for (int i = 0; i < 40; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / 40;
+    ring.push_back({std::cos(t), 0.5 * std::sin(t)});
+  }
+  Dcel d = filled(ring);
+  const auto [min0, mean0] = quality(d);
+  smooth(d, 10);
+  expect_valid_quad_mesh(d, ring);
+  const auto [min1, mean1] = quality(d);
+  RecordProperty("quality", std::to_string(min0) + "/" + std::to_string(mean0) + " -> " +
+                                std::to_string(min1) + "/" + std::to_string(mean1));
+  EXPECT_GE(min1, min0);
+  EXPECT_GE(mean1, mean0);
+}
+
+TEST(Smoothing, DeterministicAndBoundaryFixed) {
+  const auto ring = square_ring(8);
+  Dcel a = filled(ring), b = filled(ring);
+  perturb(a, ring.size(), 0.05, 3);
+  perturb(b, ring.size(), 0.05, 3);
+  smooth(a, 7);
+  smooth(b, 7);
+  for (std::uint32_t i = 0; i < a.node_capacity(); ++i)
+    ASSERT_EQ(a.point(NodeId{i}), b.point(NodeId{i}));
+  expect_valid_quad_mesh(a, ring);
+}
+
+TEST(Smoothing, ZeroIterationsIsNoOp) {
+  const auto ring = square_ring(4);
+  Dcel d = filled(ring);
+  perturb(d, ring.size(), 0.05, 1);
+  const Dcel before = d;
+  smooth(d, 0);
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i)
+    EXPECT_EQ(d.point(NodeId{i}), before.point(NodeId{i}));
+}
+
+}  // namespace
+}  // namespace quadra::mesh
