@@ -19,10 +19,14 @@ inline constexpr const char* kLineAttribute = "line";
 }
 
 /// Node k (0..m) of a chord p -> q of m segments, exactly as subdivide_chord_edge places it
-/// (the same double expression, so exact tests on it predict the built geometry).
+/// (the same double expression, so exact tests on it predict the built geometry). Symmetric:
+/// chord_point(p, q, k, m) == chord_point(q, p, m - k, m) bit for bit, since the point is
+/// always interpolated from the lexicographically smaller end; a chord built from either end
+/// gets the nodes its validity was checked on.
 [[nodiscard]] inline Point2 chord_point(Point2 p, Point2 q, std::uint32_t k, std::uint32_t m) {
   if (k == 0) return p;
   if (k == m) return q;
+  if (q.x < p.x || (q.x == p.x && q.y < p.y)) return chord_point(q, p, m - k, m);
   const double t = double(k) / m;
   return Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
 }

@@ -83,13 +83,19 @@ class Decomposer {
     for (std::uint32_t f = 0; f < d_.face_capacity(); ++f)
       if (!d_.is_removed(FaceId{f}) && !d_.face(FaceId{f}).inner.empty()) join_holes(FaceId{f});
     label_faces();
-    // Fixed order: node ids; new nodes are appended, so they are visited too.
-    for (std::uint32_t v = 0; v < d_.node_capacity(); ++v) {
-      for (std::uint32_t guard = 0;; ++guard) {
-        const HalfedgeId c = reflex_corner_at(NodeId{v});
-        if (!c.valid()) break;
-        if (guard > 64) fail(NodeId{v}, "reflex corner keeps reappearing");
-        resolve(c);
+    // Fixed order: node ids; new nodes are appended, so they are visited too. A chord may end
+    // at an earlier node on a rounding-level reflex piece, so passes repeat until none is left.
+    for (std::uint32_t pass = 0, resolved = 1; resolved > 0; ++pass) {
+      if (pass > 8) fail(NodeId{0}, "reflex corners keep reappearing after 8 passes");
+      resolved = 0;
+      for (std::uint32_t v = 0; v < d_.node_capacity(); ++v) {
+        for (std::uint32_t guard = 0;; ++guard) {
+          const HalfedgeId c = reflex_corner_at(NodeId{v});
+          if (!c.valid()) break;
+          if (guard > 64) fail(NodeId{v}, "reflex corner keeps reappearing");
+          resolve(c);
+          ++resolved;
+        }
       }
     }
   }
@@ -309,7 +315,7 @@ class Decomposer {
     if (m == 1) return true;
     const Point2 first = chord_point(cv.at, cu.at, 1, m),
                  last = chord_point(cv.at, cu.at, m - 1, m);
-    if (resolve ? !splits_below_180(cv, first) : !in_open_wedge(cv, first)) return false;
+    if (resolve ? !splits_at_most_180(cv, first) : !in_open_wedge(cv, first)) return false;
     if (!in_open_wedge(cu, last)) return false;
     for (std::uint32_t k = 0; k < m; ++k) {
       const Point2 a = chord_point(cv.at, cu.at, k, m), b = chord_point(cv.at, cu.at, k + 1, m);
@@ -327,7 +333,7 @@ class Decomposer {
 
   void evaluate_node(HalfedgeId c, const Corner& cv, HalfedgeId g, Candidate& best) const {
     const Corner cu = corner_of(d_, g);
-    if (!splits_below_180(cv, cu.at) || !in_open_wedge(cu, cv.at)) return;
+    if (!splits_at_most_180(cv, cu.at) || !in_open_wedge(cu, cv.at)) return;
     const double len = dist(cv.at, cu.at);
     const std::uint32_t m = chord_count(len, parity_[c.idx()] ^ parity_[g.idx()]);
     double cost = opt_.weights.angle * angle_term(cv, cu) +
@@ -362,12 +368,21 @@ class Decomposer {
   }
 
   void evaluate_ray(HalfedgeId c, const Corner& cv, Candidate& best) const {
-    const FaceId f = d_.face_of(c);
     // Bisector: the outgoing direction turned counter-clockwise by half the interior angle.
     const double half = 0.5 * corner_angle_deg(cv) * (3.14159265358979323846 / 180.0);
     const double ox = cv.next.x - cv.at.x, oy = cv.next.y - cv.at.y;
-    const Point2 dir{ox * std::cos(half) - oy * std::sin(half),
-                     ox * std::sin(half) + oy * std::cos(half)};
+    evaluate_ray_direction(c, cv, {ox * std::cos(half) - oy * std::sin(half),
+                                   ox * std::sin(half) + oy * std::cos(half)}, true, best);
+    // Extensions of both incident edges: the cut that makes rectangles of orthogonal shapes.
+    evaluate_ray_direction(c, cv, {cv.at.x - cv.prev.x, cv.at.y - cv.prev.y}, false, best);
+    evaluate_ray_direction(c, cv, {cv.at.x - cv.next.x, cv.at.y - cv.next.y}, false, best);
+  }
+
+  /// Casts a ray from the corner; a hit near a node of the hit sub-edge tries that node, else
+  /// a Steiner target (clamped inside the sub-edge when `clamp`).
+  void evaluate_ray_direction(HalfedgeId c, const Corner& cv, Point2 dir, bool clamp,
+                              Candidate& best) const {
+    const FaceId f = d_.face_of(c);
     const auto hit = edges_.cast_ray(cv.at, dir, d_.origin(c), diag_);
     if (!hit) return;
     HalfedgeId e = hit->halfedge;
@@ -375,6 +390,15 @@ class Decomposer {
     if (d_.face_of(e) != f) e = d_.twin(e), s = 1.0 - s;
     if (d_.face_of(e) != f) return;
     // The clamped target makes even pieces; in a narrow valid cone only the hit itself fits.
+    if (!clamp) {
+      if (s < kRayClamp || s > 1.0 - kRayClamp) {
+        const HalfedgeId g = s < kRayClamp ? e : d_.next(e);
+        if (d_.origin(g) != d_.origin(c)) evaluate_node(c, cv, g, best);
+        return;
+      }
+      evaluate_ray_target(c, cv, e, s, best);
+      return;
+    }
     const double clamped = std::clamp(s, kRayClamp, 1.0 - kRayClamp);
     if (!evaluate_ray_target(c, cv, e, clamped, best) && clamped != s)
       evaluate_ray_target(c, cv, e, s, best);
@@ -387,7 +411,7 @@ class Decomposer {
     const RaySplit r = ray_split(e, s);
     const Point2 A = d_.point(d_.origin(e)), B = d_.point(d_.target(e));
     if (r.at == A || r.at == B || r.extra == A || r.extra == B || r.extra == r.at) return false;
-    if (!splits_below_180(cv, r.at) || !in_open_wedge(r.corner, cv.at)) return false;
+    if (!splits_at_most_180(cv, r.at) || !in_open_wedge(r.corner, cv.at)) return false;
     const double len = dist(cv.at, r.at);
     // Corner at the Steiner point: pieces along e carry labels L, L+1, L.
     const std::uint8_t label_at = parity_[e.idx()] ^ (r.extra_before ? 0 : 1);
@@ -463,8 +487,33 @@ class Decomposer {
       parity_[d_.twin(h).idx()] = std::uint8_t((Lj + (m - 1 - k)) & 1u);
     }
     index_chord(first, m);
+    continue_line(c, first, m);
     area_[nf.idx()] = face_area(d_, nf);
     area_[f.idx()] -= area_[nf.idx()];
+  }
+
+  /// A chord that runs exactly along the extension of an edge at its reflex start c leaves
+  /// an exactly flat corner there; it gets that edge's line id, so the corner stays flat by
+  /// construction when a later Steiner node (placed in doubles) lands on a neighbouring edge.
+  void continue_line(HalfedgeId c, HalfedgeId first, std::uint32_t m) {
+    const NodeId v = d_.origin(c);
+    const Point2 at = d_.point(v);
+    HalfedgeId h = first;  // pieces run from origin(first) to the chord's far end
+    std::vector<HalfedgeId> pieces;
+    for (std::uint32_t k = 0; k < m; ++k, h = d_.next(h)) pieces.push_back(h);
+    const Point2 far = d_.point(d_.origin(pieces.front())) == at
+                           ? d_.point(d_.target(pieces.back()))
+                           : d_.point(d_.origin(pieces.front()));
+    std::uint32_t id = kNoTag;
+    d_.for_each_outgoing(v, [&](HalfedgeId g) {
+      const Point2 other = d_.point(d_.target(g));
+      const bool behind = (other.x - at.x) * (far.x - at.x) + (other.y - at.y) * (far.y - at.y) < 0;
+      if (id == kNoTag && line_[g] != kNoTag && behind &&
+          geometry::orientation(other, at, far) == 0)
+        id = line_[g];
+    });
+    if (id == kNoTag) return;
+    for (HalfedgeId p : pieces) line_[p] = line_[d_.twin(p)] = id;
   }
 
   Dcel& d_;

@@ -43,6 +43,18 @@ bool splits_below_180(const Corner& c, Point2 q) {
   return orientation(c.at, c.next, q) > 0 && orientation(c.at, c.prev, q) < 0;
 }
 
+bool splits_at_most_180(const Corner& c, Point2 q) {
+  const int o_next = orientation(c.at, c.next, q), o_prev = orientation(c.at, c.prev, q);
+  if (o_next < 0 || o_prev > 0) return false;
+  // On an edge's line: only its extension behind c.at (opposite side of the edge) will do.
+  auto behind = [&](Point2 e) {
+    return (e.x - c.at.x) * (q.x - c.at.x) + (e.y - c.at.y) * (q.y - c.at.y) < 0.0;
+  };
+  if (o_next == 0 && !behind(c.next)) return false;
+  if (o_prev == 0 && !behind(c.prev)) return false;
+  return true;
+}
+
 bool in_open_wedge(const Corner& c, Point2 q) {
   if (!corner_is_reflex(c) || is_flat(c)) return splits_below_180(c, q);
   // Reflex: inside unless in the closed convex complement sector.

@@ -19,6 +19,11 @@ namespace quadra::mesh {
 /// below 180° (so a reflex corner is resolved, a convex one split inside).
 [[nodiscard]] bool splits_below_180(const Corner& c, Point2 q);
 
+/// Exact: the ray from c.at through q splits the (reflex) corner into two angles of at most
+/// 180°, neither of them 0° — a chord along an incident edge's extension leaves an exactly flat
+/// node, which a convex piece allows (orthogonal polygons are cut this way into rectangles).
+[[nodiscard]] bool splits_at_most_180(const Corner& c, Point2 q);
+
 /// Exact: the corner's interior angle is above 180° (clockwise turn prev -> at -> next, or a
 /// 360° spike). Flat (exactly collinear, continuing) corners are not reflex.
 [[nodiscard]] bool corner_is_reflex(const Corner& c);
