@@ -1,6 +1,6 @@
 // quadra mesh POLYGON -a SIZE -o OUT: the direct all-quad mesher from the command line.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -93,7 +93,8 @@ nlohmann::json stats_json(const mesh::MeshResult& result) {
 }
 
 int run_mesh(const MeshArgs& args) {
-  const geometry::ValidationReport report = geometry::validate(geometry::read_polygon(args.polygon));
+  const geometry::ValidationReport report =
+      geometry::validate(geometry::read_polygon(args.polygon));
   mesh::MeshOptions options;
   options.size = args.size;
   options.weights = parse_weights(args.weights);
@@ -107,9 +108,8 @@ int run_mesh(const MeshArgs& args) {
   if (tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
   write_output(args.output, result.mesh);
   if (!args.stats.empty())
-    mesh::io::write_file_atomically(args.stats, [&](std::ostream& out) {
-      out << stats_json(result).dump(2) << "\n";
-    });
+    mesh::io::write_file_atomically(
+        args.stats, [&](std::ostream& out) { out << stats_json(result).dump(2) << "\n"; });
   std::cout << args.output << ": " << result.mesh.quads.size() << " quads, "
             << result.mesh.nodes.size() << " nodes, " << result.times.total() << " s\n";
   return 0;
@@ -120,9 +120,11 @@ int run_mesh(const MeshArgs& args) {
 void add_mesh_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<MeshArgs>();
   auto* cmd = app.add_subcommand("mesh", "Mesh a polygon into quadrilaterals only");
-  cmd->add_option("polygon", args->polygon, "Polygon file (.poly.txt, .poly, .geojson)")->required();
+  cmd->add_option("polygon", args->polygon, "Polygon file (.poly.txt, .poly, .geojson)")
+      ->required();
   cmd->add_option("-a,--size", args->size, "Element size a (polygon units)")->required();
-  cmd->add_option("-o,--output", args->output, "Output: .msh, .vtu, .svg, .png or .pdf")->required();
+  cmd->add_option("-o,--output", args->output, "Output: .msh, .vtu, .svg, .png or .pdf")
+      ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
   cmd->add_option("--stats", args->stats, "Write quality figures and timings as JSON");

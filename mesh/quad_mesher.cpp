@@ -54,8 +54,8 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
   }
   if (a > std::max(xmax - xmin, ymax - ymin)) {
     std::ostringstream msg;
-    msg << "element size a = " << a << " is larger than the polygon (bounding box "
-        << xmax - xmin << " x " << ymax - ymin << ")";
+    msg << "element size a = " << a << " is larger than the polygon (bounding box " << xmax - xmin
+        << " x " << ymax - ymin << ")";
     throw geometry::InputError(msg.str());
   }
   const double estimate = estimate_quads(polygon, a);
@@ -93,9 +93,8 @@ Dcel mesh_polygon_dcel(const geometry::Polygon& polygon, const MeshOptions& opti
                        StageTimes* times, const StageCallback& on_stage) {
   check_size(polygon, options);
   Dcel dcel;
-  timed(times, on_stage, "subdivide_boundary", [&] {
-    dcel = make_boundary_dcel(polygon, subdivide_boundary(polygon, options.size));
-  });
+  timed(times, on_stage, "subdivide_boundary",
+        [&] { dcel = make_boundary_dcel(polygon, subdivide_boundary(polygon, options.size)); });
   timed(times, on_stage, "decompose_convex", [&] { decompose_convex(dcel, options); });
   timed(times, on_stage, "split_faces", [&] { split_faces(dcel, options); });
   timed(times, on_stage, "fill_faces", [&] { fill_all_faces(dcel, options.size); });

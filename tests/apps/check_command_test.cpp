@@ -1,6 +1,8 @@
 // `quadra check`: exit codes 0/1 and stderr messages, run as a process.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
+#include "apps/run_quadra.hpp"
 
 #include <array>
 #include <cstdio>
@@ -11,31 +13,8 @@
 
 namespace {
 
-struct RunResult {
-  int status = -1;  ///< exit code, or -1 if the process did not exit normally
-  std::string out, err;
-};
-
-/// Runs `quadra ARGS` with stdout and stderr captured to files.
-RunResult run_quadra(const std::string& args) {
-  const std::string base = ::testing::TempDir() + "quadra_check_" +
-                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string cmd =
-      std::string("'") + QUADRA_EXE + "' " + args + " >'" + base + ".out' 2>'" + base + ".err'";
-  const int raw = std::system(cmd.c_str());
-  RunResult run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  run.out = slurp(base + ".out");
-  run.err = slurp(base + ".err");
-  return run;
-}
+using quadra::test::run_quadra;
+using quadra::test::RunResult;
 
 const std::string kData = QUADRA_TEST_SOURCE_DIR "/data/";
 
