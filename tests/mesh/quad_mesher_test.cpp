@@ -99,6 +99,26 @@ INSTANTIATE_TEST_SUITE_P(Bundled, MesherOnPolygon,
                          ::testing::Combine(::testing::ValuesIn(kPolygons),
                                             ::testing::Values(300, 3000)));
 
+TEST(Mesher, PolygonWithHolesAtSeveralSizes) {
+  const std::string poly = std::string(QUADRA_TEST_SOURCE_DIR) + "/data/good/two_holes.poly.txt";
+  const geometry::Polygon p = geometry::validate(geometry::read_polygon(poly)).polygon;
+  ASSERT_EQ(p.holes.size(), 2u);
+  for (double a : {0.5, 0.3, 0.1, 0.05}) {
+    MeshOptions opt;
+    opt.size = a;
+    const MeshResult r = mesh_polygon(p, opt);
+    expect_valid(r.mesh, p, "two_holes a=" + std::to_string(a));
+    const auto tmp = std::filesystem::temp_directory_path() /
+                     ("quadra_mesher_two_holes_" + std::to_string(a) + ".msh");
+    write_msh(tmp, r.mesh);
+    EXPECT_EQ(run_meshcheck(tmp, poly), 0) << "see " << tmp << ".log";
+    // Boundary segments of both holes are tagged with their ring.
+    std::size_t on_holes = 0;
+    for (const auto& s : r.mesh.boundary) on_holes += s.ring > 0;
+    EXPECT_GT(on_holes, 0u);
+  }
+}
+
 TEST(Mesher, Deterministic) {
   const geometry::Polygon p = load("star5");
   MeshOptions opt;
