@@ -1,0 +1,163 @@
+// Property tests: the mesher's guarantees on 1000+ generated polygons (random star-shaped,
+// random simple by 2-opt, random orthogonal, spirals, combs, stars with holes), each at a
+// size giving a few hundred quads. Every 50th mesh also goes through meshcheck.py.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include "geometry/input_error.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/validate.hpp"
+#include "mesh/io/msh_writer.hpp"
+#include "mesh/polygon_generators.hpp"
+#include "mesh/quad_mesher.hpp"
+
+namespace quadra::mesh {
+namespace {
+
+using test::Rings;
+
+double ring_area(const std::vector<Point2>& r) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    s += r[i].x * r[(i + 1) % r.size()].y - r[(i + 1) % r.size()].x * r[i].y;
+  return 0.5 * s;
+}
+
+double polygon_area(const geometry::Polygon& p) {
+  double s = ring_area(p.outer.points);
+  for (const auto& h : p.holes) s += ring_area(h.points);
+  return s;
+}
+
+/// Everything the mesher guarantees, checked without trusting it. Returns "" or a problem.
+std::string check_guarantees(const QuadMesh& m, const geometry::Polygon& p) {
+  double area = 0.0;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (const auto& q : m.quads) {
+    for (int c = 0; c < 4; ++c) {
+      const Point2 a = m.nodes[q[c]], b = m.nodes[q[(c + 1) % 4]], d = m.nodes[q[(c + 2) % 4]];
+      if (geometry::orientation(a, b, d) <= 0) return "a quad corner is not strictly convex";
+      area += 0.5 * (a.x * b.y - b.x * a.y);
+      if (++directed[{q[c], q[(c + 1) % 4]}] > 1) return "an edge is used twice in one direction";
+    }
+  }
+  // Conforming: a directed edge without its reverse is on the boundary, and those are exactly
+  // the boundary segments.
+  std::set<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  for (const auto& [e, n] : directed)
+    if (!directed.count({e.second, e.first})) boundary.insert(e);
+  if (boundary.size() != m.boundary.size()) return "boundary edges differ from the segments";
+  for (const auto& s : m.boundary)
+    if (!boundary.count({s.a, s.b})) return "a boundary segment is not a quad edge";
+  const double want = polygon_area(p);
+  if (std::abs(area - want) > 1e-9 * std::abs(want)) return "areas do not add up";
+  // Every input vertex is a node.
+  std::set<std::pair<double, double>> nodes;
+  for (const Point2& n : m.nodes) nodes.insert({n.x, n.y});
+  auto kept = [&](const geometry::Ring& r) {
+    for (const Point2& v : r.points)
+      if (!nodes.count({v.x, v.y})) return false;
+    return true;
+  };
+  if (!kept(p.outer)) return "an input vertex is not a node";
+  for (const auto& h : p.holes)
+    if (!kept(h)) return "a hole vertex is not a node";
+  return "";
+}
+
+geometry::RawPolygon raw(const Rings& rings) {
+  geometry::RawPolygon r;
+  r.source = "<generated>";
+  for (const auto& ring : rings)
+    r.rings.push_back({ring, std::vector<std::uint32_t>(ring.size(), 0)});
+  return r;
+}
+
+void write_poly_txt(const std::filesystem::path& path, const geometry::Polygon& p) {
+  std::ofstream out(path);
+  out.precision(17);
+  for (const Point2& v : p.outer.points) out << v.x << " " << v.y << "\n";
+  for (const auto& h : p.holes) {
+    out << "hole\n";
+    for (const Point2& v : h.points) out << v.x << " " << v.y << "\n";
+  }
+}
+
+struct Family {
+  const char* name;
+  std::function<Rings(std::mt19937&, int)> make;
+};
+
+TEST(MesherProperties, ThousandGeneratedPolygons) {
+  const std::vector<Family> families = {
+      {"star", [](std::mt19937& g, int k) { return test::random_star(g, 8 + k % 40); }},
+      {"two-opt", [](std::mt19937& g, int k) { return test::random_two_opt(g, 6 + k % 30); }},
+      {"orthogonal", [](std::mt19937& g, int k) { return test::random_orthogonal(g, 2 + k % 12); }},
+      {"spiral",
+       [](std::mt19937&, int k) { return test::spiral(1 + k % 3, 0.04 + 0.01 * (k % 4)); }},
+      {"comb",
+       [](std::mt19937&, int k) { return test::comb(2 + k % 8, 0.3 + 0.05 * (k % 5), 0.7); }},
+      {"star+holes", [](std::mt19937& g,
+                        int k) { return test::random_star_with_holes(g, 10 + k % 30, 1 + k % 2); }},
+  };
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> quads(80.0, 600.0);
+  int meshed = 0, refused = 0, checked_externally = 0;
+  const int per_family = 180;
+  for (const Family& fam : families) {
+    for (int k = 0; k < per_family; ++k) {
+      geometry::Polygon p;
+      try {
+        p = geometry::validate(raw(fam.make(rng, k))).polygon;
+      } catch (const geometry::InputError&) {
+        ++refused;  // a generator may produce a touching 2-opt polygon; validation refuses it
+        continue;
+      }
+      MeshOptions opt;
+      opt.size = std::sqrt(polygon_area(p) / quads(rng));
+      const std::string what = std::string(fam.name) + " #" + std::to_string(k);
+      QuadMesh m;
+      try {
+        m = mesh_polygon(p, opt).mesh;
+      } catch (const geometry::InputError& e) {
+        ++refused;  // e.g. a size larger than the polygon: refused with a message, fine
+        continue;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << what << ": " << e.what();
+        continue;
+      }
+      ++meshed;
+      const std::string problem = check_guarantees(m, p);
+      EXPECT_EQ(problem, "") << what << " a=" << opt.size;
+      if (meshed % 50 == 0) {
+        const auto dir = std::filesystem::temp_directory_path();
+        const auto msh = dir / ("quadra_property_" + std::to_string(meshed) + ".msh");
+        const auto poly = dir / ("quadra_property_" + std::to_string(meshed) + ".poly.txt");
+        write_msh(msh, m);
+        write_poly_txt(poly, p);
+        const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " " +
+                                msh.string() + " " + poly.string() + " > /dev/null 2>&1";
+        EXPECT_EQ(std::system(cmd.c_str()), 0) << what << ": " << msh;
+        ++checked_externally;
+      }
+    }
+  }
+  std::printf("[properties] meshed %d, refused %d, checked by meshcheck %d\n", meshed, refused,
+              checked_externally);
+  EXPECT_GE(meshed, 1000);
+  EXPECT_LE(refused, 60);
+  EXPECT_GE(checked_externally, 20);
+}
+
+}  // namespace
+}  // namespace quadra::mesh
