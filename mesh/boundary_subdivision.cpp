@@ -1,6 +1,7 @@
 // Stage 1: boundary subdivision with even parity (DESIGN §4).
 #include "mesh/boundary_subdivision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -52,7 +53,68 @@ std::vector<std::uint32_t> ring_line_ids(const Ring& ring, std::uint32_t base) {
   return ids;
 }
 
+/// True if every edge of every ring is exactly horizontal or vertical.
+bool is_orthogonal(const std::vector<const Ring*>& rings) {
+  for (const Ring* r : rings) {
+    const std::size_t n = r->points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 p = r->points[i], q = r->points[(i + 1) % n];
+      if (p.x != q.x && p.y != q.y) return false;
+    }
+  }
+  return true;
+}
+
+/// Stations of one axis: the distinct vertex coordinates, each gap cut into
+/// max(1, round(gap/a)) equal intervals (computed once, so equal on every edge bit for bit).
+std::vector<double> axis_stations(std::vector<double> v, double a) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  std::vector<double> out;
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const double lo = v[i], hi = v[i + 1];
+    const auto g = std::uint32_t(std::max(1.0, std::round((hi - lo) / a)));
+    for (std::uint32_t k = 0; k < g; ++k) out.push_back(k == 0 ? lo : lo + (hi - lo) * k / g);
+  }
+  out.push_back(v.back());
+  return out;
+}
+
+/// Number of stations in the half-open range between two of them: (min, max].
+std::uint32_t stations_between(const std::vector<double>& st, double u, double w) {
+  const auto lo = std::upper_bound(st.begin(), st.end(), std::min(u, w));
+  const auto hi = std::upper_bound(st.begin(), st.end(), std::max(u, w));
+  return std::uint32_t(hi - lo);
+}
+
 }  // namespace
+
+BoundaryCounts plan_boundary(const geometry::Polygon& polygon, double a) {
+  if (!(a > 0.0) || !std::isfinite(a))
+    throw std::invalid_argument("plan_boundary: a must be > 0");
+  const auto rings = rings_of(polygon);
+  if (!is_orthogonal(rings)) return subdivide_boundary(polygon, a);
+  std::vector<double> xs, ys;
+  for (const Ring* r : rings)
+    for (const Point2& p : r->points) xs.push_back(p.x), ys.push_back(p.y);
+  BoundaryCounts out;
+  out.grid_x = axis_stations(std::move(xs), a);
+  out.grid_y = axis_stations(std::move(ys), a);
+  out.counts.resize(rings.size());
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const std::size_t n = rings[r]->points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 p = rings[r]->points[i], q = rings[r]->points[(i + 1) % n];
+      // A flat input vertex splits one side into two collinear edges; both stay on stations.
+      const std::uint32_t c = p.y == q.y ? stations_between(out.grid_x, p.x, q.x)
+                                         : stations_between(out.grid_y, p.y, q.y);
+      out.counts[r].push_back(std::max<std::uint32_t>(1, c));
+      out.total += out.counts[r].back();
+    }
+  }
+  if (out.total % 2 != 0) return subdivide_boundary(polygon, a);  // cannot happen; stay safe
+  return out;
+}
 
 BoundaryCounts subdivide_boundary(const geometry::Polygon& polygon, double a) {
   if (!(a > 0.0) || !std::isfinite(a))
@@ -104,9 +166,22 @@ Dcel make_boundary_dcel(const geometry::Polygon& polygon, const BoundaryCounts& 
     for (std::size_t i = 0; i < n; ++i) {
       const Point2 p = ring.points[i], q = ring.points[(i + 1) % n];
       const std::uint32_t m = counts.counts[r][i];
+      // Stations of an axis-parallel edge (plan_boundary), in the edge's direction.
+      std::vector<double> st;
+      const bool horizontal = p.y == q.y;
+      const std::vector<double>& axis = horizontal ? counts.grid_x : counts.grid_y;
+      if (!axis.empty() && (p.x == q.x || p.y == q.y)) {
+        const double u = horizontal ? p.x : p.y, w = horizontal ? q.x : q.y;
+        const auto lo = std::upper_bound(axis.begin(), axis.end(), std::min(u, w));
+        const auto hi = std::lower_bound(axis.begin(), axis.end(), std::max(u, w));
+        st.assign(lo, hi);
+        if (u > w) std::reverse(st.begin(), st.end());
+        if (st.size() + 1 != m) st.clear();  // counts not from plan_boundary: even spacing
+      }
       for (std::uint32_t k = 0; k < m; ++k) {
         const double t = double(k) / m;
-        const Point2 s = k == 0 ? p : Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+        Point2 s = k == 0 ? p : Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+        if (k > 0 && !st.empty()) s = horizontal ? Point2{st[k - 1], p.y} : Point2{p.x, st[k - 1]};
         pts[r].push_back(s);
         tags[r].push_back(ring.source_edge.empty() ? kNoTag : ring.source_edge[i]);
         const auto [it, fresh] =

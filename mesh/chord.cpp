@@ -30,6 +30,22 @@ HalfedgeId subdivide_chord_edge(Dcel& dcel, HalfedgeId h, std::uint32_t m) {
   return last;
 }
 
+HalfedgeId subdivide_chord_edge_through(Dcel& dcel, HalfedgeId h,
+                                        const std::vector<Point2>& interior) {
+  auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  line[h] = line[dcel.twin(h)] = chord_line_id(h);
+  HalfedgeId last = h;
+  for (const Point2& p : interior) last = dcel.split_edge(last, p);
+  return last;
+}
+
+FaceId add_chord_through(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej,
+                         const std::vector<Point2>& interior) {
+  const FaceId g = dcel.split_face(f, ei, ej);
+  subdivide_chord_edge_through(dcel, dcel.prev(ej), interior);
+  return g;
+}
+
 FaceId add_chord(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej, std::uint32_t m) {
   const FaceId g = dcel.split_face(f, ei, ej);
   // The new half-edge origin(ei) -> origin(ej) now precedes ej in the new face.

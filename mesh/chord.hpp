@@ -1,6 +1,7 @@
 #pragma once
 // Chords: the edges that the decomposition and the splitters add, subdivided with parity.
 #include <cstdint>
+#include <vector>
 
 #include "mesh/dcel.hpp"
 
@@ -36,6 +37,11 @@ inline constexpr const char* kLineAttribute = "line";
 /// last piece (the one ending at the old target(h)); h stays the first piece. O(m).
 HalfedgeId subdivide_chord_edge(Dcel& dcel, HalfedgeId h, std::uint32_t m);
 
+/// Like subdivide_chord_edge, but the new nodes are the given points (in order from origin(h);
+/// they must lie on the segment, strictly ordered): interior.size() + 1 pieces. O(pieces).
+HalfedgeId subdivide_chord_edge_through(Dcel& dcel, HalfedgeId h,
+                                        const std::vector<Point2>& interior);
+
 /// Parity-correct segment count of a chord of the given length: the count m >= 1 nearest
 /// length / a with m ≡ n1 (mod 2), where n1 is the number of sub-edges the chord leaves on
 /// one side of the face (DESIGN §4). Inputs: length, a > 0 in polygon units; n1 >= 1.
@@ -44,6 +50,10 @@ std::uint32_t parity_chord_count(double length, double a, std::uint32_t n1);
 /// Splits face f by a straight chord from origin(ei) to origin(ej) made of m equal segments
 /// (m − 1 new interior nodes). Returns the new face (see Dcel::split_face for which side).
 FaceId add_chord(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej, std::uint32_t m);
+
+/// Like add_chord, with the chord's nodes at the given points (from origin(ei) to origin(ej)).
+FaceId add_chord_through(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej,
+                         const std::vector<Point2>& interior);
 
 /// Number of half-edges from ei (inclusive) to ej (exclusive) along their common cycle.
 std::uint32_t cycle_distance(const Dcel& dcel, HalfedgeId ei, HalfedgeId ej);

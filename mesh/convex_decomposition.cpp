@@ -37,6 +37,9 @@ constexpr std::uint32_t kAreaWalkCap = 64;
 /// The ray target is kept in [kRayClamp, 1 − kRayClamp] of the hit sub-edge, so the three new
 /// pieces are not slivers.
 constexpr double kRayClamp = 0.25;
+/// Grid mode (orthogonal boundary on stations, see plan_boundary): cost penalty of a chord that
+/// is not axis-parallel, so one is taken only where no axis-parallel chord is valid.
+constexpr double kOffAxisPenalty = 4.0;
 
 double cross(Point2 p, Point2 q) { return p.x * q.y - p.y * q.x; }
 double dist(Point2 p, Point2 q) { return std::hypot(q.x - p.x, q.y - p.y); }
@@ -77,6 +80,7 @@ class Decomposer {
       hi_x = std::max(hi_x, p.x), hi_y = std::max(hi_y, p.y);
     }
     diag_ = 2.0 * std::hypot(hi_x - lo_x, hi_y - lo_y) + 1.0;
+    detect_grid();
   }
 
   void run() {
@@ -101,6 +105,79 @@ class Decomposer {
   }
 
  private:
+  // ---- grid mode (interval assignment of orthogonal boundaries) -----------------------------
+  /// Grid mode holds when every boundary sub-edge is axis-parallel and spans exactly one
+  /// interval between consecutive node coordinates (the boundary was subdivided on stations).
+  void detect_grid() {
+    std::vector<double> xs, ys;
+    for (std::uint32_t v = 0; v < d_.node_capacity(); ++v) {
+      if (d_.is_removed(NodeId{v})) continue;
+      xs.push_back(d_.point(NodeId{v}).x), ys.push_back(d_.point(NodeId{v}).y);
+    }
+    auto uniq = [](std::vector<double>& v) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    };
+    uniq(xs), uniq(ys);
+    gx_ = std::move(xs), gy_ = std::move(ys);
+    grid_ = false;
+    for (std::uint32_t h = 0; h < d_.halfedge_capacity(); ++h) {
+      const HalfedgeId he{h};
+      if (d_.is_removed(he)) continue;
+      const Point2 p = d_.point(d_.origin(he)), q = d_.point(d_.target(he));
+      if (!axis_parallel(p, q) || grid_count(p, q) != 1) return;
+    }
+    grid_ = true;
+  }
+
+  [[nodiscard]] static bool axis_parallel(Point2 p, Point2 q) { return p.x == q.x || p.y == q.y; }
+
+  /// Stations (node coordinates) in (min, max] of the axis-parallel segment p q.
+  [[nodiscard]] std::uint32_t grid_count(Point2 p, Point2 q) const {
+    const bool vertical = p.x == q.x;
+    const std::vector<double>& st = vertical ? gy_ : gx_;
+    const double u = vertical ? p.y : p.x, w = vertical ? q.y : q.x;
+    return std::uint32_t(std::upper_bound(st.begin(), st.end(), std::max(u, w)) -
+                         std::upper_bound(st.begin(), st.end(), std::min(u, w)));
+  }
+
+  /// The stations strictly between p and q (axis-parallel), in order from p, as chord nodes.
+  [[nodiscard]] std::vector<Point2> grid_nodes(Point2 p, Point2 q) const {
+    const bool vertical = p.x == q.x;
+    const std::vector<double>& st = vertical ? gy_ : gx_;
+    const double u = vertical ? p.y : p.x, w = vertical ? q.y : q.x;
+    std::vector<Point2> out;
+    for (auto it = std::upper_bound(st.begin(), st.end(), std::min(u, w));
+         it != st.end() && *it < std::max(u, w); ++it)
+      out.push_back(vertical ? Point2{p.x, *it} : Point2{*it, p.y});
+    if (u > w) std::reverse(out.begin(), out.end());
+    return out;
+  }
+
+  /// Segment count of the chord p q: in grid mode an axis-parallel chord crosses the stations
+  /// (when that count has the right parity), else the parity-correct count nearest len/a.
+  [[nodiscard]] std::uint32_t count_for(Point2 p, Point2 q, double len,
+                                        std::uint8_t parity_n1) const {
+    if (grid_ && axis_parallel(p, q)) {
+      const std::uint32_t mg = grid_count(p, q);
+      if (mg >= 1 && mg % 2 == parity_n1) return mg;
+    }
+    return chord_count(len, parity_n1);
+  }
+
+  [[nodiscard]] double axis_penalty(Point2 p, Point2 q) const {
+    return grid_ && !axis_parallel(p, q) ? kOffAxisPenalty : 0.0;
+  }
+
+  /// Subdivides the new chord edge e into m pieces: on the stations in grid mode, else evenly.
+  void subdivide_new_chord(HalfedgeId e, std::uint32_t m) {
+    const Point2 p = d_.point(d_.origin(e)), q = d_.point(d_.target(e));
+    if (grid_ && axis_parallel(p, q) && grid_count(p, q) == m)
+      subdivide_chord_edge_through(d_, e, grid_nodes(p, q));
+    else
+      subdivide_chord_edge(d_, e, m);
+  }
+
   // ---- shared helpers ----------------------------------------------------------------------
   [[nodiscard]] bool reflex(HalfedgeId h) const {
     const std::uint32_t l = line_[h];
@@ -191,7 +268,7 @@ class Decomposer {
     std::vector<HalfedgeId> hole_edges;
     for_cycle(hole, [&](HalfedgeId x) { hole_edges.push_back(x); });
     const HalfedgeId e = d_.connect_hole(f, best.target, h);
-    subdivide_chord_edge(d_, e, best.m);
+    subdivide_new_chord(e, best.m);
     grow();
     for (HalfedgeId x : hole_edges) cycle_[x.idx()] = 0;
     HalfedgeId x = e;
@@ -206,10 +283,11 @@ class Decomposer {
     const Corner cu = corner_of(d_, g);
     if (!in_open_wedge(cv, cu.at) || !in_open_wedge(cu, cv.at)) return false;
     const double len = dist(cv.at, cu.at);
-    const auto m = std::uint32_t(std::max(1.0, std::round(len / a_)));
+    auto m = std::uint32_t(std::max(1.0, std::round(len / a_)));
+    if (grid_ && axis_parallel(cv.at, cu.at)) m = std::max<std::uint32_t>(1, grid_count(cv.at, cu.at));
     double cost = opt_.weights.angle * angle_term(cv, cu) +
                   opt_.weights.length * length_term(len, a_) +
-                  opt_.weights.factor * factor_term(len, a_, m);
+                  opt_.weights.factor * factor_term(len, a_, m) + axis_penalty(cv.at, cu.at);
     // Prefer hole nodes that are reflex for the domain: the bridge resolves them.
     if (reflex(c) && splits_below_180(cv, cu.at)) cost -= kReflexPairBonus;
     if (reflex(g) && splits_below_180(cu, cv.at)) cost -= kReflexPairBonus;
@@ -335,10 +413,10 @@ class Decomposer {
     const Corner cu = corner_of(d_, g);
     if (!splits_at_most_180(cv, cu.at) || !in_open_wedge(cu, cv.at)) return;
     const double len = dist(cv.at, cu.at);
-    const std::uint32_t m = chord_count(len, parity_[c.idx()] ^ parity_[g.idx()]);
+    const std::uint32_t m = count_for(cv.at, cu.at, len, parity_[c.idx()] ^ parity_[g.idx()]);
     double cost = opt_.weights.angle * angle_term(cv, cu) +
                   opt_.weights.length * length_term(len, a_) +
-                  opt_.weights.factor * factor_term(len, a_, m);
+                  opt_.weights.factor * factor_term(len, a_, m) + axis_penalty(cv.at, cu.at);
     if (reflex(g) && splits_below_180(cu, cv.at)) cost -= kReflexPairBonus;
     if (!(cost < best.cost)) return;  // β >= 0 can only add
     const FaceId f = d_.face_of(c);
@@ -419,7 +497,8 @@ class Decomposer {
     const Corner cu = r.corner;
     double cost = opt_.weights.angle * angle_term(cv, cu) +
                   opt_.weights.length * length_term(len, a_) +
-                  opt_.weights.factor * factor_term(len, a_, m) + kSteinerPenalty;
+                  opt_.weights.factor * factor_term(len, a_, m) + kSteinerPenalty +
+                  (grid_ ? kOffAxisPenalty : 0.0);
     if (!(cost < best.cost)) return true;
     cost += opt_.weights.balance *
             balance(f, side_area2(c, e, &r.at), side_area2(d_.next(e), c, &r.at));
@@ -475,7 +554,10 @@ class Decomposer {
     }
     const HalfedgeId ei = side2_smaller ? c : g, ej = side2_smaller ? g : c;
     const std::uint8_t Li = parity_[ei.idx()], Lj = parity_[ej.idx()];
-    const FaceId nf = add_chord(d_, f, ei, ej, m);
+    const Point2 pi = d_.point(d_.origin(ei)), pj = d_.point(d_.origin(ej));
+    const FaceId nf = grid_ && axis_parallel(pi, pj) && grid_count(pi, pj) == m
+                          ? add_chord_through(d_, f, ei, ej, grid_nodes(pi, pj))
+                          : add_chord(d_, f, ei, ej, m);
     grow();
     // Pieces origin(ei) -> origin(ej) end at prev(ej); label piece k from oi as Li + k, its
     // twin (piece m-1-k from oj) as Lj + m-1-k: this keeps both cycles alternating.
@@ -523,6 +605,8 @@ class Decomposer {
   EdgeIndex edges_;
   NodeIndex nodes_;
   double diag_ = 0.0;
+  bool grid_ = false;              ///< boundary on stations (plan_boundary): see detect_grid
+  std::vector<double> gx_, gy_;    ///< grid mode: the stations (sorted node coordinates)
   std::vector<std::uint8_t> parity_;  ///< per half-edge: position along its face cycle mod 2
   std::vector<std::uint32_t> cycle_;  ///< hole phase: 0 joined, i + 1 pending hole i
   std::vector<double> area_;          ///< per face: signed area (scores only)

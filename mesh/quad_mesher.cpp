@@ -94,7 +94,7 @@ Dcel mesh_polygon_dcel(const geometry::Polygon& polygon, const MeshOptions& opti
   check_size(polygon, options);
   Dcel dcel;
   timed(times, on_stage, "subdivide_boundary",
-        [&] { dcel = make_boundary_dcel(polygon, subdivide_boundary(polygon, options.size)); });
+        [&] { dcel = make_boundary_dcel(polygon, plan_boundary(polygon, options.size)); });
   timed(times, on_stage, "decompose_convex", [&] { decompose_convex(dcel, options); });
   timed(times, on_stage, "split_faces", [&] { split_faces(dcel, options); });
   timed(times, on_stage, "fill_faces", [&] { fill_all_faces(dcel, options.size); });

@@ -3,12 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "geometry/polygon_io.hpp"
 #include "mesh/chord.hpp"
+#include "mesh/convex_decomposition.hpp"
+#include "mesh/face_fill.hpp"
+#include "mesh/mesh_options.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -102,6 +107,54 @@ TEST(SubdivideBoundary, TotalAlwaysEvenOnData) {
 
 TEST(SubdivideBoundary, RejectsNonPositiveSize) {
   EXPECT_THROW(subdivide_boundary(square(1.0), 0.0), std::invalid_argument);
+}
+
+TEST(PlanBoundary, OrthogonalLShapeGetsStationCounts) {
+  // Vertex x and y values {0, 0.5, 1}: gaps of 0.5 at a = 0.3 get round(1.67) = 2 intervals, so
+  // the long sides get 4 (not round(1/0.3) = 3) and every side crosses the same stations.
+  const auto poly = geometry::load_polygon(QUADRA_TEST_DATA_DIR "/lshape.poly.txt");
+  const BoundaryCounts c = plan_boundary(poly, 0.3);
+  EXPECT_EQ(c.counts, (Counts{{4, 2, 2, 2, 2, 4}}));
+  EXPECT_EQ(c.total, 16u);
+  EXPECT_EQ(c.grid_x, (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));
+  EXPECT_EQ(c.grid_y, c.grid_x);
+  const Dcel d = make_boundary_dcel(poly, c);
+  EXPECT_EQ(d.check_invariants(), "");
+  for (std::uint32_t v = 0; v < d.node_capacity(); ++v) {  // every node on a station, exactly
+    const Point2 p = d.point(NodeId{v});
+    EXPECT_TRUE(std::count(c.grid_x.begin(), c.grid_x.end(), p.x) == 1 &&
+                std::count(c.grid_y.begin(), c.grid_y.end(), p.y) == 1);
+  }
+}
+
+TEST(PlanBoundary, NonOrthogonalFallsBackToSubdivideBoundary) {
+  const Polygon tri{ring({{0, 0}, {1, 0}, {0, 1}}), {}};
+  const BoundaryCounts c = plan_boundary(tri, 0.3);
+  EXPECT_EQ(c.counts, subdivide_boundary(tri, 0.3).counts);
+  EXPECT_TRUE(c.grid_x.empty() && c.grid_y.empty());
+}
+
+TEST(PlanBoundary, OrthogonalDataDecomposesIntoStructuredPatches) {
+  // Interval assignment: the decomposition's rectangles get equal opposite counts everywhere.
+  for (const char* name : {"lshape", "floorplan", "comb10", "square"}) {
+    const auto poly =
+        geometry::load_polygon(std::string(QUADRA_TEST_DATA_DIR "/") + name + ".poly.txt");
+    for (double a : {0.013, 0.05, 0.11}) {
+      const BoundaryCounts c = plan_boundary(poly, a);
+      ASSERT_FALSE(c.grid_x.empty()) << name;
+      EXPECT_EQ(c.total % 2, 0u);
+      Dcel d = make_boundary_dcel(poly, c);
+      MeshOptions o;
+      o.size = a;
+      decompose_convex(d, o);
+      EXPECT_EQ(d.check_invariants(), "");
+      for (std::uint32_t f = 0; f < d.face_capacity(); ++f) {
+        if (d.is_removed(FaceId{f})) continue;
+        EXPECT_TRUE(d.face_size(FaceId{f}) == 4 || is_structured_patch(d, FaceId{f}))
+            << name << " a=" << a << " face " << f;
+      }
+    }
+  }
 }
 
 TEST(MakeBoundaryDcel, NodesTagsRingsAndInputVertices) {
