@@ -47,7 +47,7 @@ run_demo() {
   local quadra="$BUILD_DIR/apps/quadra" poly=data/floorplan.poly.txt
   "$quadra" check "$poly"
   "$quadra" mesh "$poly" -a 0.02 -o "$OUT_DIR/floorplan.msh" --stats "$OUT_DIR/floorplan.stats.json"
-  "$quadra" mesh "$poly" -a 0.02 -o "$OUT_DIR/floorplan.svg"
+  "$quadra" mesh "$poly" -a 0.02 -o "$OUT_DIR/floorplan.png" --color-quality
   "$quadra" quality "$OUT_DIR/floorplan.msh"
   echo
   echo "outputs in $(realpath "$OUT_DIR"):"

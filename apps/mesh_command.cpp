@@ -33,6 +33,7 @@ struct MeshArgs {
   std::string weights;
   bool no_smooth = false;
   std::string stats;
+  bool color_quality = false;
   std::uint64_t max_elements = mesh::MeshOptions{}.max_elements;
 };
 
@@ -62,11 +63,16 @@ mesh::CostWeights parse_weights(const std::string& text) {
 }
 
 /// Writes the mesh in the format that the extension of path names.
-void write_output(const std::filesystem::path& path, const mesh::QuadMesh& quads) {
+void write_output(const std::filesystem::path& path, const mesh::QuadMesh& quads,
+                  bool color_quality) {
   const std::string ext = path.extension().string();
   if (ext == ".msh") return mesh::write_msh(path, quads);
   if (ext == ".vtu") return mesh::write_vtu(path, quads);
-  if (ext == ".svg" || ext == ".png" || ext == ".pdf") return mesh::write_mesh_picture(path, quads);
+  if (ext == ".svg" || ext == ".png" || ext == ".pdf") {
+    mesh::PictureOptions picture;
+    picture.color_by_quality = color_quality;
+    return mesh::write_mesh_picture(path, quads, picture);
+  }
   throw geometry::InputError("-o " + path.string() +
                              ": unknown extension (use .msh, .vtu, .svg, .png or .pdf)");
 }
@@ -106,7 +112,7 @@ int run_mesh(const MeshArgs& args) {
   };
   const mesh::MeshResult result = mesh::mesh_polygon(report.polygon, options, progress);
   if (tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
-  write_output(args.output, result.mesh);
+  write_output(args.output, result.mesh, args.color_quality);
   if (!args.stats.empty())
     mesh::io::write_file_atomically(
         args.stats, [&](std::ostream& out) { out << stats_json(result).dump(2) << "\n"; });
@@ -127,6 +133,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
+  cmd->add_flag("--color-quality", args->color_quality,
+                "Pictures: colour quads by scaled Jacobian, with a legend");
   cmd->add_option("--stats", args->stats, "Write quality figures and timings as JSON");
   cmd->add_option("--max-elements", args->max_elements, "Refuse sizes giving more quads than this");
   cmd->callback([args, &action] { action = [args] { return run_mesh(*args); }; });
