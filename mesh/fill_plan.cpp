@@ -220,23 +220,12 @@ class Peeler {
 
 }  // namespace
 
-int exact_orientation(const Point2& a, const Point2& b, const Point2& c) {
-  // Shewchuk's orient2d stage-A filter (a proven bound: the sign is exact when it passes),
-  // else CGAL's filtered exact predicate. Guarded against overflow and underflow.
-  constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
-  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
-  const double det = left - right, sum = std::abs(left) + std::abs(right);
-  if (sum < 1e300 && sum > 1e-280 && std::abs(det) >= kBound * sum) return det > 0 ? 1 : -1;
+int detail::exact_orientation_cgal(const Point2& a, const Point2& b, const Point2& c) {
   return int(CGAL::orientation(to_cgal(a), to_cgal(b), to_cgal(c)));
 }
 
 bool strictly_between(const Point2& a, const Point2& b, const Point2& c) {
   return CGAL::collinear_are_strictly_ordered_along_line(to_cgal(a), to_cgal(b), to_cgal(c));
-}
-
-bool strictly_convex_quad(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  return exact_orientation(a, b, c) > 0 && exact_orientation(b, c, d) > 0 &&
-         exact_orientation(c, d, a) > 0 && exact_orientation(d, a, b) > 0;
 }
 
 double scaled_jacobian(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {

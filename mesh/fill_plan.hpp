@@ -2,6 +2,7 @@
 // A fill plan: a quad mesh of one face given as points + quads, checked exactly before the DCEL
 // is touched, then inserted into the face by split_face / split_edge (docs/algorithms-fill.md).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -19,14 +20,32 @@ struct FillPlan {
   std::vector<PlanQuad> quads;     ///< the quads, counter-clockwise, tiling the face
 };
 
+namespace detail {
+/// CGAL's filtered exact orientation (the slow path of exact_orientation).
+int exact_orientation_cgal(const Point2& a, const Point2& b, const Point2& c);
+}  // namespace detail
+
 /// Exact orientation of (a, b, c): +1 left turn, -1 right turn, 0 collinear.
-int exact_orientation(const Point2& a, const Point2& b, const Point2& c);
+/// Shewchuk's orient2d stage-A filter (a proven bound: the sign is exact when it passes), inline
+/// for the hot loops (smoothing, plan checks), else CGAL's filtered exact predicate. Guarded
+/// against overflow and underflow.
+inline int exact_orientation(const Point2& a, const Point2& b, const Point2& c) {
+  constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
+  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right, sum = std::abs(left) + std::abs(right);
+  if (sum < 1e300 && sum > 1e-280 && std::abs(det) >= kBound * sum) return det > 0 ? 1 : -1;
+  return detail::exact_orientation_cgal(a, b, c);
+}
 
 /// Exact: b lies strictly between a and c on their line (given a, b, c collinear).
 bool strictly_between(const Point2& a, const Point2& b, const Point2& c);
 
 /// Exact: all four corners of (a, b, c, d) are strict left turns (a strictly convex CCW quad).
-bool strictly_convex_quad(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+inline bool strictly_convex_quad(const Point2& a, const Point2& b, const Point2& c,
+                                 const Point2& d) {
+  return exact_orientation(a, b, c) > 0 && exact_orientation(b, c, d) > 0 &&
+         exact_orientation(c, d, a) > 0 && exact_orientation(d, a, b) > 0;
+}
 
 /// Scaled Jacobian (Verdict): min over corners of cross(e1, e2) / (|e1| |e2|); 1 = rectangle.
 double scaled_jacobian(const Point2& a, const Point2& b, const Point2& c, const Point2& d);

@@ -10,13 +10,22 @@
 // if every incident quad stays strictly convex (exact orientation of all corners) and the
 // incident quads' minimum scaled Jacobian does not decrease (when it stays equal, their sum must
 // increase, so a sweep never cycles). Sweeps in node id order; stops early if nothing moved.
+//
+// Speed (docs/benchmarks.md). The wedges of every interior node are built once into flat arrays
+// (CSR: node -> its incident quads as (A, B, C) around it) and the coordinates are copied into a
+// flat array, written back at the end. A node is re-visited only if it or a node of one of its
+// incident quads moved since its last visit: the outcome of smooth_node is a deterministic
+// function of exactly those positions, so a node whose neighbourhood did not change would not
+// move again, and skipping it gives bit for bit the result of full sweeps. A candidate is
+// rejected at its first invalid corner or first quad below the old minimum (the acceptance test
+// needs both to fail), which is again the same decision as computing everything.
 #include "mesh/smoothing.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <optional>
+#include <span>
 
 #include "mesh/fill_plan.hpp"
 
@@ -24,11 +33,13 @@ namespace quadra::mesh {
 
 namespace {
 
-/// The incident quads of a node as (A, B, C) around it, CCW; empty if not interior or not quads.
-using Wedge = std::array<NodeId, 3>;
+/// One incident quad of a node P as (A, B, C): the quad is (P, A, B, C), counter-clockwise.
+using Wedge = std::array<std::uint32_t, 3>;
 
-std::vector<Wedge> interior_wedges(const Dcel& dcel, NodeId n) {
-  std::vector<Wedge> out;
+/// Appends the wedges of n to out and returns true if n is interior with >= 3 incident quads;
+/// otherwise out is left unchanged and false is returned.
+bool interior_wedges(const Dcel& dcel, NodeId n, std::vector<Wedge>& out) {
+  const std::size_t start = out.size();
   bool ok = true;
   dcel.for_each_outgoing(n, [&](HalfedgeId h) {
     if (!ok) return;
@@ -37,10 +48,13 @@ std::vector<Wedge> interior_wedges(const Dcel& dcel, NodeId n) {
       ok = false;
       return;
     }
-    out.push_back({dcel.target(h), dcel.target(h1), dcel.target(h2)});
+    out.push_back({dcel.target(h).idx(), dcel.target(h1).idx(), dcel.target(h2).idx()});
   });
-  if (!ok || out.size() < 3) out.clear();
-  return out;
+  if (!ok || out.size() - start < 3) {
+    out.resize(start);
+    return false;
+  }
+  return true;
 }
 
 struct LocalQuality {
@@ -49,112 +63,222 @@ struct LocalQuality {
   double sum_sj = 0.0;
 };
 
-LocalQuality local_quality(const Dcel& dcel, const Point2& p, const std::vector<Wedge>& ws) {
-  LocalQuality q;
-  for (const Wedge& w : ws) {
-    const Point2 a = dcel.point(w[0]), b = dcel.point(w[1]), c = dcel.point(w[2]);
-    if (!strictly_convex_quad(p, a, b, c)) return {false, -2.0, 0.0};
-    const double sj = scaled_jacobian(p, a, b, c);
-    q.min_sj = std::min(q.min_sj, sj);
-    q.sum_sj += sj;
-  }
-  return q;
-}
-
-/// CCW angle from u to w in [0, 2π).
-double ccw_angle(double ux, double uy, double wx, double wy) {
-  double a = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
-  return a < 0.0 ? a + 2.0 * std::numbers::pi : a;
-}
-
-/// Angle-based target: mean over the link vertices of P rotated onto the link-angle bisector.
-Point2 angle_target(const Dcel& dcel, const Point2& p, const std::vector<Wedge>& ws) {
-  std::vector<Point2> link;
-  for (const Wedge& w : ws) link.push_back(dcel.point(w[0])), link.push_back(dcel.point(w[1]));
-  const std::size_t n = link.size();
-  Point2 t{0.0, 0.0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2 &v = link[i], &vm = link[(i + n - 1) % n], &vp = link[(i + 1) % n];
-    const double ux = p.x - v.x, uy = p.y - v.y;
-    const double a_minus = ccw_angle(ux, uy, vm.x - v.x, vm.y - v.y);
-    const double a_plus = ccw_angle(vp.x - v.x, vp.y - v.y, ux, uy);
-    const double th = 0.5 * (a_minus - a_plus), c = std::cos(th), s = std::sin(th);
-    t.x += v.x + c * ux - s * uy;
-    t.y += v.y + s * ux + c * uy;
-  }
-  return {t.x / double(n), t.y / double(n)};
-}
-
-Point2 laplacian_target(const Dcel& dcel, const std::vector<Wedge>& ws) {
-  Point2 t{0.0, 0.0};
-  for (const Wedge& w : ws) t.x += dcel.point(w[0]).x, t.y += dcel.point(w[0]).y;
-  return {t.x / double(ws.size()), t.y / double(ws.size())};
-}
-
-Point2 towards(const Point2& a, const Point2& b, double t) {
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-}
-
-bool better(const LocalQuality& now, const LocalQuality& old) {
-  if (!now.valid || now.min_sj < old.min_sj) return false;
-  return now.min_sj > old.min_sj || now.sum_sj > old.sum_sj;
-}
-
-/// Objective of the ascent step: worst incident scaled Jacobian plus a tenth of their mean.
-double objective(const LocalQuality& q, std::size_t n) {
-  return q.valid ? q.min_sj + 0.1 * q.sum_sj / double(n) : -10.0;
-}
-
-/// Ascent direction of the objective by central differences, scaled to the local edge length.
-Point2 ascent_target(const Dcel& dcel, const Point2& p, const std::vector<Wedge>& ws) {
-  double len = 0.0;
-  for (const Wedge& w : ws) len += std::hypot(dcel.point(w[0]).x - p.x, dcel.point(w[0]).y - p.y);
-  len /= double(ws.size());
-  const double h = 1e-4 * len;
-  auto f = [&](double dx, double dy) {
-    return objective(local_quality(dcel, {p.x + dx, p.y + dy}, ws), ws.size());
-  };
-  const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
-  if (!(g > 0.0)) return p;
-  return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
-}
-
-/// Tries the candidates for one node; returns true if it moved. Candidates: the angle-based
-/// and Laplacian targets, then an ascent step, each with backtracking (1, 1/2, 1/4, 1/8).
-bool smooth_node(Dcel& dcel, NodeId n, const std::vector<Wedge>& ws) {
-  const Point2 p = dcel.point(n);
-  const LocalQuality old = local_quality(dcel, p, ws);
-  const Point2 targets[] = {angle_target(dcel, p, ws), laplacian_target(dcel, ws)};
-  auto try_towards = [&](const Point2& target) {
-    for (double t : {1.0, 0.5, 0.25, 0.125}) {
-      const Point2 cand = towards(p, target, t);
-      if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
-      if (better(local_quality(dcel, cand, ws), old)) {
-        dcel.set_point(n, cand);
-        return true;
+class Smoother {
+ public:
+  explicit Smoother(Dcel& dcel) : dcel_(dcel) {
+    const std::uint32_t cap = dcel.node_capacity();
+    pos_.resize(cap);
+    for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
+    offset_.push_back(0);
+    for (std::uint32_t i = 0; i < cap; ++i) {
+      const NodeId n{i};
+      if (dcel.is_removed(n) || !dcel.node(n).halfedge.valid()) continue;
+      if (interior_wedges(dcel, n, wedges_)) {
+        nodes_.push_back(i);
+        offset_.push_back(std::uint32_t(wedges_.size()));
       }
     }
-    return false;
+    slot_.assign(cap, kNone);
+    for (std::uint32_t k = 0; k < nodes_.size(); ++k) slot_[nodes_[k]] = k;
+    dirty_.assign(nodes_.size(), 1);
+  }
+
+  void run(int iterations) {
+    for (int it = 0; it < iterations; ++it) {
+      bool moved = false;
+      for (std::uint32_t k = 0; k < nodes_.size(); ++k) {
+        if (!dirty_[k]) continue;
+        dirty_[k] = 0;
+        if (smooth_node(k)) {
+          moved = true;
+          dirty_[k] = 1;
+          for (const Wedge& w : wedges(k))
+            for (std::uint32_t v : w)
+              if (slot_[v] != kNone) dirty_[slot_[v]] = 1;
+        }
+      }
+      if (!moved) break;
+    }
+    for (std::uint32_t n : nodes_) dcel_.set_point(NodeId{n}, pos_[n]);
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  [[nodiscard]] std::span<const Wedge> wedges(std::uint32_t k) const {
+    return {wedges_.data() + offset_[k], wedges_.data() + offset_[k + 1]};
+  }
+
+  /// Exact sign of the corner cross product det = left - right (Shewchuk's stage-A filter on
+  /// these very products, else CGAL's exact orientation of (prev, corner, next)).
+  static bool left_turn(double left, double right, const Point2& prev, const Point2& corner,
+                        const Point2& next) {
+    constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
+    const double det = left - right, sum = std::abs(left) + std::abs(right);
+    if (sum < 1e300 && sum > 1e-280 && std::abs(det) >= kBound * sum) return det > 0;
+    return detail::exact_orientation_cgal(prev, corner, next) > 0;
+  }
+
+  /// The parts of the quads around the node being smoothed that do not depend on its position:
+  /// validity and scaled Jacobian of the far corner B, squared lengths of the edges A-B and B-C.
+  struct FixedPart {
+    double sj_b;
+    double ab2, bc2;
   };
-  for (const Point2& target : targets)
-    if (try_towards(target)) return true;
-  return try_towards(ascent_target(dcel, p, ws));
-}
+
+  /// Fills fixed_ for the wedges ws; false if a far corner is not a strict left turn (then no
+  /// position of the node makes its quads valid).
+  bool prepare(std::span<const Wedge> ws) {
+    fixed_.clear();
+    for (const Wedge& w : ws) {
+      const Point2 &a = pos_[w[0]], &b = pos_[w[1]], &c = pos_[w[2]];
+      const double ax = c.x - b.x, ay = c.y - b.y, bx = a.x - b.x, by = a.y - b.y;
+      const double left = ax * by, right = ay * bx;
+      if (!left_turn(left, right, a, b, c)) return false;
+      const double bc2 = ax * ax + ay * ay, ab2 = bx * bx + by * by, l2 = bc2 * ab2;
+      fixed_.push_back({l2 > 0.0 ? (left - right) / std::sqrt(l2) : -1.0, ab2, bc2});
+    }
+    return true;
+  }
+
+  /// Quality of the quads around a node placed at p (prepare(ws) done). Each quad must be
+  /// strictly convex by exact orientation; its scaled Jacobian is the one of scaled_jacobian,
+  /// bit for bit. With reject_below set, stops (returning an invalid result) at the first
+  /// non-convex quad or the first quad whose scaled Jacobian is below that bound: such a
+  /// candidate fails the acceptance test either way.
+  LocalQuality local_quality(const Point2& p, std::span<const Wedge> ws,
+                             double reject_below = -INFINITY) const {
+    LocalQuality q;
+    constexpr LocalQuality kInvalid{false, -2.0, 0.0};
+    for (std::size_t j = 0; j < ws.size(); ++j) {
+      const Wedge& w = ws[j];
+      const FixedPart& fx = fixed_[j];
+      const Point2 &a = pos_[w[0]], &b = pos_[w[1]], &c = pos_[w[2]];
+      // corner P: next A, prev C
+      const double pax = a.x - p.x, pay = a.y - p.y, pcx = c.x - p.x, pcy = c.y - p.y;
+      const double pl = pax * pcy, pr = pay * pcx;
+      if (!left_turn(pl, pr, c, p, a)) return kInvalid;
+      // corner A: next B, prev P
+      const double abx = b.x - a.x, aby = b.y - a.y, apx = p.x - a.x, apy = p.y - a.y;
+      const double al = abx * apy, ar = aby * apx;
+      if (!left_turn(al, ar, p, a, b)) return kInvalid;
+      // corner C: next P, prev B
+      const double cpx = p.x - c.x, cpy = p.y - c.y, cbx = b.x - c.x, cby = b.y - c.y;
+      const double cl = cpx * cby, cr = cpy * cbx;
+      if (!left_turn(cl, cr, b, c, p)) return kInvalid;
+      const double pa2 = pax * pax + pay * pay, pc2 = pcx * pcx + pcy * pcy;
+      const double ap2 = apx * apx + apy * apy, cp2 = cpx * cpx + cpy * cpy;
+      const double lp = pa2 * pc2, la = fx.ab2 * ap2, lc = cp2 * fx.bc2;
+      const double sj_p = lp > 0.0 ? (pl - pr) / std::sqrt(lp) : -1.0;
+      const double sj_a = la > 0.0 ? (al - ar) / std::sqrt(la) : -1.0;
+      const double sj_c = lc > 0.0 ? (cl - cr) / std::sqrt(lc) : -1.0;
+      const double sj = std::min(std::min(sj_p, sj_a), std::min(fx.sj_b, sj_c));
+      if (sj < reject_below) return kInvalid;
+      q.min_sj = std::min(q.min_sj, sj);
+      q.sum_sj += sj;
+    }
+    return q;
+  }
+
+  /// CCW angle from u to w in [0, 2π).
+  static double ccw_angle(double ux, double uy, double wx, double wy) {
+    double a = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
+    return a < 0.0 ? a + 2.0 * std::numbers::pi : a;
+  }
+
+  /// Angle-based target: mean over the link vertices of P rotated onto the link-angle bisector.
+  Point2 angle_target(const Point2& p, std::span<const Wedge> ws) {
+    link_.clear();
+    for (const Wedge& w : ws) link_.push_back(pos_[w[0]]), link_.push_back(pos_[w[1]]);
+    const std::size_t n = link_.size();
+    Point2 t{0.0, 0.0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 &v = link_[i], &vm = link_[i == 0 ? n - 1 : i - 1],
+                   &vp = link_[i + 1 == n ? 0 : i + 1];
+      const double ux = p.x - v.x, uy = p.y - v.y;
+      const double a_minus = ccw_angle(ux, uy, vm.x - v.x, vm.y - v.y);
+      const double a_plus = ccw_angle(vp.x - v.x, vp.y - v.y, ux, uy);
+      const double th = 0.5 * (a_minus - a_plus), c = std::cos(th), s = std::sin(th);
+      t.x += v.x + c * ux - s * uy;
+      t.y += v.y + s * ux + c * uy;
+    }
+    return {t.x / double(n), t.y / double(n)};
+  }
+
+  Point2 laplacian_target(std::span<const Wedge> ws) const {
+    Point2 t{0.0, 0.0};
+    for (const Wedge& w : ws) t.x += pos_[w[0]].x, t.y += pos_[w[0]].y;
+    return {t.x / double(ws.size()), t.y / double(ws.size())};
+  }
+
+  static Point2 towards(const Point2& a, const Point2& b, double t) {
+    return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+  }
+
+  static bool better(const LocalQuality& now, const LocalQuality& old) {
+    if (!now.valid || now.min_sj < old.min_sj) return false;
+    return now.min_sj > old.min_sj || now.sum_sj > old.sum_sj;
+  }
+
+  /// Objective of the ascent step: worst incident scaled Jacobian plus a tenth of their mean.
+  static double objective(const LocalQuality& q, std::size_t n) {
+    return q.valid ? q.min_sj + 0.1 * q.sum_sj / double(n) : -10.0;
+  }
+
+  /// Ascent direction of the objective by central differences, scaled to the local edge length.
+  Point2 ascent_target(const Point2& p, std::span<const Wedge> ws) const {
+    double len = 0.0;
+    for (const Wedge& w : ws) len += std::hypot(pos_[w[0]].x - p.x, pos_[w[0]].y - p.y);
+    len /= double(ws.size());
+    const double h = 1e-4 * len;
+    auto f = [&](double dx, double dy) {
+      return objective(local_quality({p.x + dx, p.y + dy}, ws), ws.size());
+    };
+    const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
+    if (!(g > 0.0)) return p;
+    return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
+  }
+
+  /// Tries the candidates for one node; returns true if it moved. Candidates: the angle-based
+  /// and Laplacian targets, then an ascent step, each with backtracking (1, 1/2, 1/4, 1/8).
+  bool smooth_node(std::uint32_t k) {
+    const std::uint32_t n = nodes_[k];
+    const std::span<const Wedge> ws = wedges(k);
+    const Point2 p = pos_[n];
+    if (!prepare(ws)) return false;  // every candidate would be invalid
+    const LocalQuality old = local_quality(p, ws);
+    auto try_towards = [&](const Point2& target) {
+      for (double t : {1.0, 0.5, 0.25, 0.125}) {
+        const Point2 cand = towards(p, target, t);
+        if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
+        if (better(local_quality(cand, ws, old.valid ? old.min_sj : -INFINITY), old)) {
+          pos_[n] = cand;
+          return true;
+        }
+      }
+      return false;
+    };
+    if (try_towards(angle_target(p, ws))) return true;
+    if (try_towards(laplacian_target(ws))) return true;
+    return try_towards(ascent_target(p, ws));
+  }
+
+  Dcel& dcel_;
+  std::vector<Point2> pos_;            // coordinates of every node, by node id
+  std::vector<std::uint32_t> nodes_;   // interior nodes, in id order
+  std::vector<std::uint32_t> offset_;  // nodes_[k]'s wedges: wedges_[offset_[k], offset_[k+1])
+  std::vector<Wedge> wedges_;          // CSR of incident quads
+  std::vector<std::uint32_t> slot_;    // node id -> index in nodes_, kNone if not interior
+  std::vector<std::uint8_t> dirty_;    // re-visit: its neighbourhood moved since its last visit
+  std::vector<FixedPart> fixed_;       // scratch of prepare / local_quality
+  std::vector<Point2> link_;           // scratch of angle_target
+};
 
 }  // namespace
 
 void smooth(Dcel& dcel, int iterations) {
-  std::vector<std::pair<NodeId, std::vector<Wedge>>> interior;
-  for (std::uint32_t i = 0; i < dcel.node_capacity(); ++i) {
-    const NodeId n{i};
-    if (dcel.is_removed(n) || !dcel.node(n).halfedge.valid()) continue;
-    if (auto ws = interior_wedges(dcel, n); !ws.empty()) interior.emplace_back(n, std::move(ws));
-  }
-  for (int it = 0; it < iterations; ++it) {
-    bool moved = false;
-    for (const auto& [n, ws] : interior) moved |= smooth_node(dcel, n, ws);
-    if (!moved) break;
-  }
+  if (iterations <= 0) return;
+  Smoother(dcel).run(iterations);
 }
 
 }  // namespace quadra::mesh
