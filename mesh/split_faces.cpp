@@ -26,6 +26,8 @@ namespace {
 constexpr std::uint32_t kTemplateLimit = 10;  // faces this small go to the templates
 constexpr std::uint32_t kSampleCount = 24;    // sampled chord starts besides the corners
 constexpr double kStructuredBonus = 0.5;      // cost credit per structured piece a split yields
+constexpr double kPeelSkewDeg = 30.0;  // peel chords: patch angles at its ends within 90° ± this
+constexpr double kPeelRatio = 1.2;  // peel chords: m·a and the chord length within this factor
 
 /// A diagonal splitter: chord from node i to node j with m segments, and its cost.
 struct Candidate {
@@ -74,12 +76,11 @@ double piece_angle(const FaceShape& s, std::uint32_t u, std::uint32_t w) {
   return angle_between(sub(s.points[w], s.points[u]), sub(next, s.points[u]));
 }
 
-/// True if the piece i .. j (along the cycle) closed by a chord of m segments would be a
-/// structured patch: exactly four corners and equal opposite sub-edge counts.
-bool piece_is_structured(const FaceShape& s, std::uint32_t i, std::uint32_t j, std::uint32_t m) {
+/// Corner positions (in sub-edges from i, 0..len) of the piece i .. j along the cycle closed by
+/// the chord j -> i; len = number of sub-edges from i to j.
+std::vector<std::uint32_t> piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
   const std::uint32_t n = s.size();
-  // Corners of the piece as cycle positions 0..len (0 = i, len = j, then the chord back to i).
-  std::vector<std::uint32_t> pos;  // positions along the piece boundary, in sub-edges
+  std::vector<std::uint32_t> pos;
   const std::uint32_t len = (j + n - i) % n;
   // Angle at i inside this piece: between the chord (i -> j) and the edge i -> i+1.
   if (piece_angle(s, i, j) < kCornerAngleDeg) pos.push_back(0);
@@ -91,11 +92,33 @@ bool piece_is_structured(const FaceShape& s, std::uint32_t i, std::uint32_t j, s
   const Point2 back = s.points[(j + n - 1) % n];
   if (angle_between(sub(back, s.points[j]), sub(s.points[i], s.points[j])) < kCornerAngleDeg)
     pos.push_back(len);
+  return pos;
+}
+
+/// True if the piece i .. j (along the cycle) closed by a chord of m segments would be a
+/// structured patch: exactly four corners and equal opposite sub-edge counts.
+bool piece_is_structured(const FaceShape& s, std::uint32_t i, std::uint32_t j, std::uint32_t m) {
+  const std::uint32_t n = s.size();
+  const auto pos = piece_corners(s, i, j);
   if (pos.size() != 4) return false;
-  const std::uint32_t total = len + m;
+  const std::uint32_t total = (j + n - i) % n + m;
   std::array<std::uint32_t, 4> side{};
   for (int q = 0; q < 4; ++q) side[q] = (q < 3 ? pos[q + 1] : total + pos[0]) - pos[q];
   return side[0] == side[2] && side[1] == side[3];
+}
+
+/// Interval assignment for one chord: the segment count m that makes the piece i .. j a
+/// structured patch (four corners, side 0 matching side 2 already, and the side through the
+/// chord, len − pos3 + pos0 + m, matching side 1), if any; 0 if none.
+std::uint32_t structuring_count(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
+  const std::uint32_t n = s.size();
+  const auto pos = piece_corners(s, i, j);
+  if (pos.size() != 4) return 0;
+  const std::uint32_t len = (j + n - i) % n;
+  if (pos[1] - pos[0] != pos[3] - pos[2]) return 0;
+  const long rest = long(len) - pos[3] + pos[0];
+  const long m = long(pos[2] - pos[1]) - rest;
+  return m >= 1 ? std::uint32_t(m) : 0;
 }
 
 /// First boundary node hit by the ray from node i in direction d (doubles: a construction).
@@ -166,7 +189,12 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
     const std::uint32_t n1 = (j + n - i) % n;
     const double len = norm(sub(s.points[j], s.points[i]));
     const std::uint32_t m0 = parity_chord_count(len, a, n1);
-    for (std::uint32_t m : {m0, m0 + 2, m0 > 2 ? m0 - 2 : m0}) {
+    // Counts that make either piece a structured patch, when of the right parity and not far
+    // off the chord's length (a factor 2 either way).
+    std::array<std::uint32_t, 2> ms{structuring_count(s, i, j), structuring_count(s, j, i)};
+    for (std::uint32_t& m : ms)
+      if (m % 2 != n1 % 2 || !(m * a <= 2.0 * len && len <= 2.0 * m * a)) m = m0;
+    for (std::uint32_t m : {m0, m0 + 2, m0 > 2 ? m0 - 2 : m0, ms[0], ms[1]}) {
       // Both pieces must be strictly smaller than the face, so the recursion ends.
       if (m >= n1 || m >= n - n1) continue;
       const Candidate c = score(s, prefix, i, j, m, a, w);
@@ -175,6 +203,36 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
       if (better) best = c;
     }
   };
+  // Peel splitters of a 4-corner face whose opposite counts differ: a chord from side A at k
+  // sub-edges from its first corner to the opposite side C at k sub-edges before its end, with
+  // m = the count of side D between them, cuts off the structured patch (k, m, k, nD).
+  if (s.corners.size() == 4) {
+    const auto nside = side_counts(s);
+    for (std::uint32_t q = 0; q < 4; ++q) {
+      const std::uint32_t nA = nside[q], nC = nside[(q + 2) % 4], nD = nside[(q + 3) % 4];
+      const std::uint32_t lo = std::min(nA, nC);
+      if (lo < 2) continue;
+      for (std::uint32_t k : {lo - 1, lo > 2 ? lo - 2 : lo - 1, (2 * lo) / 3, lo / 2, lo / 3}) {
+        if (k < 1 || k >= lo) continue;
+        const std::uint32_t i = (s.corners[q] + k) % n;                 // on side A
+        const std::uint32_t j = (s.corners[(q + 3) % 4] + n - k) % n;  // on side C, k before its end
+        if (!chord_is_interior(s, i, j)) continue;
+        const double len = norm(sub(s.points[j], s.points[i]));
+        const std::uint32_t n1 = (j + n - i) % n;
+        if (nD % 2 != n1 % 2 || nD >= n1 || nD >= n - n1) continue;
+        if (!(nD * a <= kPeelRatio * len && len <= kPeelRatio * nD * a)) continue;
+        // The patch's angles at the chord's ends: near-right, or the grid is skewed.
+        const double at_j = piece_angle(s, j, i);
+        const double at_i = angle_between(sub(s.points[(i + n - 1) % n], s.points[i]),
+                                          sub(s.points[j], s.points[i]));
+        if (std::abs(at_i - 90.0) > kPeelSkewDeg || std::abs(at_j - 90.0) > kPeelSkewDeg) continue;
+        const Candidate c = score(s, prefix, i, j, nD, a, w);
+        const bool better = !best || c.cost < best->cost ||
+                            (c.cost == best->cost && std::pair{c.i, c.j} < std::pair{best->i, best->j});
+        if (better) best = c;
+      }
+    }
+  }
   for (std::uint32_t i : starts) {
     for (Point2 d : cast_directions(s, i)) {
       const auto hit = ray_target(s, i, d);
