@@ -6,23 +6,56 @@
 #include "mesh/quad_templates.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <tuple>
+#include <unordered_map>
 
 namespace quadra::mesh {
 
 namespace {
 
-using Cycle = std::vector<std::uint32_t>;
+/// A sub-polygon: up to kMaxTemplateNodes indices into the search's point array, no allocation.
+struct Cycle {
+  std::array<std::uint32_t, kMaxTemplateNodes> v{};
+  std::uint32_t n = 0;
+  [[nodiscard]] std::size_t size() const { return n; }
+  std::uint32_t operator[](std::size_t i) const { return v[i]; }
+  void push_back(std::uint32_t x) { v[n++] = x; }
+  bool operator==(const Cycle& o) const {
+    return n == o.n && std::equal(v.begin(), v.begin() + n, o.v.begin());
+  }
+};
 
-/// A candidate quadrangulation of a sub-polygon: quads over the shared point array.
+struct CycleHash {
+  std::size_t operator()(const Cycle& c) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull ^ c.n;
+    for (std::uint32_t i = 0; i < c.n; ++i) h = (h ^ c.v[i]) * 0x100000001b3ull;
+    return std::size_t(h ^ (h >> 29));
+  }
+};
+
+/// A candidate quadrangulation of a sub-polygon: quads over the shared point array, either its
+/// own (a quad, a centre pattern) or the union of two memoized pieces (a chord split; the
+/// pieces' quads in order, first then second, materialized only for the final plan).
 struct Candidate {
-  std::vector<PlanQuad> quads;
-  double min_sj = -2.0;  // minimum scaled Jacobian; -2 = no valid candidate
-  double sum_sj = 0.0;   // sum of scaled Jacobians (tie-breaker: the mean)
+  std::vector<PlanQuad> quads;       // own quads (empty for a split)
+  const Candidate* first = nullptr;  // split: the pieces, owned by the memo (stable nodes)
+  const Candidate* second = nullptr;
+  std::size_t count = 0;  // number of quads
+  double min_sj = -2.0;   // minimum scaled Jacobian; -2 = no valid candidate
+  double sum_sj = 0.0;    // sum of scaled Jacobians (tie-breaker: the mean)
   [[nodiscard]] bool valid() const { return min_sj > -2.0; }
   [[nodiscard]] double score() const {
-    return min_sj + 1e-3 * sum_sj / double(std::max<std::size_t>(1, quads.size()));
+    return min_sj + 1e-3 * sum_sj / double(std::max<std::size_t>(1, count));
+  }
+  void append_to(std::vector<PlanQuad>& out) const {
+    if (first != nullptr) {
+      first->append_to(out);
+      second->append_to(out);
+    } else {
+      out.insert(out.end(), quads.begin(), quads.end());
+    }
   }
 };
 
@@ -30,37 +63,40 @@ class TemplateSearch {
  public:
   explicit TemplateSearch(const std::vector<Point2>& ring) : pts_(ring) {}
 
-  Candidate best(const Cycle& poly) {
+  /// The best candidate of poly; the reference stays valid while the search lives.
+  const Candidate& best(const Cycle& poly) {
     if (auto it = memo_.find(poly); it != memo_.end()) return it->second;
     Candidate best;
     if (poly.size() == 4) {
-      best = from_quads({{poly[0], poly[1], poly[2], poly[3]}});
+      const PlanQuad q{poly[0], poly[1], poly[2], poly[3]};
+      best = from_quads(&q, 1);
     } else {
       centre_patterns(poly, best);
       chord_splits(poly, best);
     }
-    memo_[poly] = best;
-    return best;
+    return memo_.emplace(poly, std::move(best)).first->second;
   }
 
   [[nodiscard]] const std::vector<Point2>& points() const { return pts_; }
 
  private:
-  static void keep_better(Candidate& best, Candidate c) {
+  static void keep_better(Candidate& best, Candidate&& c) {
     if (c.valid() && (!best.valid() || c.score() > best.score())) best = std::move(c);
   }
 
-  Candidate from_quads(std::vector<PlanQuad> quads) const {
+  Candidate from_quads(const PlanQuad* quads, std::size_t count) const {
     Candidate c;
     double lo = 1.0, sum = 0.0;
-    for (const PlanQuad& q : quads) {
+    for (std::size_t k = 0; k < count; ++k) {
+      const PlanQuad& q = quads[k];
       const Point2 &a = pts_[q[0]], &b = pts_[q[1]], &cc = pts_[q[2]], &d = pts_[q[3]];
       if (!strictly_convex_quad(a, b, cc, d)) return c;
       const double sj = scaled_jacobian(a, b, cc, d);
       lo = std::min(lo, sj);
       sum += sj;
     }
-    c.quads = std::move(quads);
+    c.quads.assign(quads, quads + count);
+    c.count = count;
     c.min_sj = lo;
     c.sum_sj = sum;
     return c;
@@ -71,8 +107,9 @@ class TemplateSearch {
     return std::uint32_t(pts_.size() - 1);
   }
 
-  /// Centre positions tried: vertex mean, mean of the joined nodes, area centroid.
-  std::vector<Point2> centres(const Cycle& poly, std::size_t alt) const {
+  /// Centre positions tried: vertex mean, mean of the joined nodes, area centroid; returns
+  /// how many of out are set.
+  std::size_t centres(const Cycle& poly, std::size_t alt, std::array<Point2, 3>& out) const {
     const std::size_t n = poly.size();
     Point2 all{}, joined{};
     double a2 = 0.0, cx = 0.0, cy = 0.0;
@@ -83,21 +120,27 @@ class TemplateSearch {
       const double w = p.x * q.y - q.x * p.y;
       a2 += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
     }
-    std::vector<Point2> out{all, joined};
-    if (a2 > 0.0) out.push_back({cx / (3.0 * a2), cy / (3.0 * a2)});
-    return out;
+    out[0] = all;
+    out[1] = joined;
+    if (!(a2 > 0.0)) return 2;
+    out[2] = {cx / (3.0 * a2), cy / (3.0 * a2)};
+    return 3;
   }
 
   void centre_patterns(const Cycle& poly, Candidate& best) {
     const std::size_t n = poly.size();
-    for (std::size_t alt = 0; alt < 2; ++alt)
-      for (const Point2& c : centres(poly, alt)) {
-        const std::uint32_t ci = add_point(c);
-        std::vector<PlanQuad> quads;
+    std::array<Point2, 3> cs;
+    for (std::size_t alt = 0; alt < 2; ++alt) {
+      const std::size_t nc = centres(poly, alt, cs);
+      for (std::size_t k = 0; k < nc; ++k) {
+        const std::uint32_t ci = add_point(cs[k]);
+        std::array<PlanQuad, kMaxTemplateNodes / 2> quads;
+        std::size_t count = 0;
         for (std::size_t j = alt; j < n; j += 2)
-          quads.push_back({poly[j], poly[(j + 1) % n], poly[(j + 2) % n], ci});
-        keep_better(best, from_quads(std::move(quads)));
+          quads[count++] = {poly[j], poly[(j + 1) % n], poly[(j + 2) % n], ci};
+        keep_better(best, from_quads(quads.data(), count));
       }
+    }
   }
 
   /// Splits by a chord poly[i] -> poly[i + j] with m segments (m − 1 new nodes); both pieces
@@ -110,49 +153,54 @@ class TemplateSearch {
           if ((j + m) % 2 != 0 || j + m >= n || n - j + m >= n || j + m < 4 || n - j + m < 4)
             continue;
           if (2 * j > n || (2 * j == n && i >= n / 2)) continue;  // each chord once
-          keep_better(best, split(poly, i, j, m, best.min_sj));
+          split(poly, i, j, m, best);
         }
   }
 
-  /// bound: the best min scaled Jacobian so far; a piece below it cannot win (pruned).
-  Candidate split(const Cycle& poly, std::size_t i, std::size_t j, std::size_t m, double bound) {
+  /// Keeps the split in best if it wins. A piece whose min scaled Jacobian is not above the best
+  /// so far cannot win (pruned, the second piece is then not searched).
+  void split(const Cycle& poly, std::size_t i, std::size_t j, std::size_t m, Candidate& best) {
+    const double bound = best.min_sj;
     const std::size_t n = poly.size();
-    const std::vector<std::uint32_t> inner = chord_nodes(poly[i], poly[(i + j) % n], m);
+    const std::array<std::uint32_t, 2>& inner = chord_nodes(poly[i], poly[(i + j) % n], m);
+    const bool flip = poly[(i + j) % n] < poly[i];
+    auto inner_at = [&](std::size_t k) { return inner[flip ? m - 2 - k : k]; };  // a -> b order
     Cycle left, right;
     for (std::size_t k = 0; k <= j; ++k) left.push_back(poly[(i + k) % n]);
-    left.insert(left.end(), inner.rbegin(), inner.rend());
+    for (std::size_t k = m - 1; k-- > 0;) left.push_back(inner_at(k));
     for (std::size_t k = j; k <= n; ++k) right.push_back(poly[(i + k) % n]);
-    right.insert(right.end(), inner.begin(), inner.end());
-    Candidate l = best(left);
-    if (!l.valid() || l.min_sj <= bound) return {};
-    Candidate r = best(right);
-    if (!r.valid() || r.min_sj <= bound) return {};
-    l.quads.insert(l.quads.end(), r.quads.begin(), r.quads.end());
-    l.min_sj = std::min(l.min_sj, r.min_sj);
-    l.sum_sj += r.sum_sj;
-    return l;
+    for (std::size_t k = 0; k + 1 < m; ++k) right.push_back(inner_at(k));
+    const Candidate& l = this->best(left);
+    if (!l.valid() || l.min_sj <= bound) return;
+    const Candidate& r = this->best(right);
+    if (!r.valid() || r.min_sj <= bound) return;
+    Candidate c;
+    c.first = &l;
+    c.second = &r;
+    c.count = l.count + r.count;
+    c.min_sj = std::min(l.min_sj, r.min_sj);
+    c.sum_sj = l.sum_sj + r.sum_sj;
+    keep_better(best, std::move(c));
   }
 
-  /// The m − 1 interior nodes of the chord a -> b (in that order), shared by every piece that
-  /// uses the chord so that pieces repeat exactly and the memo finds them.
-  std::vector<std::uint32_t> chord_nodes(std::uint32_t a, std::uint32_t b, std::size_t m) {
-    const bool flip = b < a;
+  /// The m − 1 (at most 2) interior nodes of the chord between a and b, from the lower index to
+  /// the higher, shared by every piece that uses the chord so that pieces repeat exactly and the
+  /// memo finds them.
+  const std::array<std::uint32_t, 2>& chord_nodes(std::uint32_t a, std::uint32_t b, std::size_t m) {
     auto [it, fresh] = chords_.try_emplace({std::min(a, b), std::max(a, b), m});
     if (fresh) {
       const Point2 p = pts_[std::min(a, b)], q = pts_[std::max(a, b)];
       for (std::size_t k = 1; k < m; ++k) {
         const double t = double(k) / double(m);
-        it->second.push_back(add_point({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}));
+        it->second[k - 1] = add_point({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
       }
     }
-    std::vector<std::uint32_t> out = it->second;
-    if (flip) std::reverse(out.begin(), out.end());
-    return out;
+    return it->second;
   }
 
   std::vector<Point2> pts_;
-  std::map<Cycle, Candidate> memo_;
-  std::map<std::tuple<std::uint32_t, std::uint32_t, std::size_t>, std::vector<std::uint32_t>>
+  std::unordered_map<Cycle, Candidate, CycleHash> memo_;
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::size_t>, std::array<std::uint32_t, 2>>
       chords_;
 };
 
@@ -161,13 +209,18 @@ FillPlan to_plan(const std::vector<Point2>& pts, std::size_t nb, const Candidate
   FillPlan plan;
   plan.points.assign(pts.begin(), pts.begin() + std::ptrdiff_t(nb));
   plan.num_boundary = std::uint32_t(nb);
-  std::map<std::uint32_t, std::uint32_t> remap;
-  for (PlanQuad q : c.quads) {
+  std::vector<PlanQuad> quads;
+  quads.reserve(c.count);
+  c.append_to(quads);
+  std::vector<std::uint32_t> remap(pts.size(), 0xffffffffu);
+  for (PlanQuad q : quads) {
     for (auto& v : q) {
       if (v < nb) continue;
-      auto [it, fresh] = remap.try_emplace(v, std::uint32_t(plan.points.size()));
-      if (fresh) plan.points.push_back(pts[v]);
-      v = it->second;
+      if (remap[v] == 0xffffffffu) {
+        remap[v] = std::uint32_t(plan.points.size());
+        plan.points.push_back(pts[v]);
+      }
+      v = remap[v];
     }
     plan.quads.push_back(q);
   }
@@ -180,9 +233,9 @@ std::optional<FillPlan> best_template_plan(const std::vector<Point2>& ring) {
   const std::size_t n = ring.size();
   if (n < 4 || n > kMaxTemplateNodes || n % 2 != 0) return std::nullopt;
   TemplateSearch search(ring);
-  Cycle poly(n);
-  for (std::size_t i = 0; i < n; ++i) poly[i] = std::uint32_t(i);
-  const Candidate best = search.best(poly);
+  Cycle poly;
+  for (std::size_t i = 0; i < n; ++i) poly.push_back(std::uint32_t(i));
+  const Candidate& best = search.best(poly);
   if (!best.valid()) return std::nullopt;
   return to_plan(search.points(), n, best);
 }
