@@ -103,7 +103,8 @@ for line in open(records):
     t = statistics.median(x["seconds"]["total"] for x in stats)
     c1, t1 = gcell(gmsh.get((name, FQ, int(n))))
     c2, t2 = gcell(gmsh.get((name, SUB, int(n))))
-    ratio = " / ".join(f"{g / t:.0f}×" if g else "–" for g in (t1, t2))
+    ratio = " / ".join((f"{g / t:.0f}×" if g / t >= 10 else f"{g / t:.1f}×") if g else "–"
+                       for g in (t1, t2))
     print(f"| {name} | {int(n):.0e} | {s['quads']} | {s['sj_min']:.3f} | {s['sj_p01']:.3f} | "
           f"{s['sj_mean']:.3f} | {s['irregular_fraction']:.3f} | {t:.3f} | {c1} | {c2} | {ratio} | {verdict} |")
 
