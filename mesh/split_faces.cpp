@@ -36,7 +36,7 @@ struct Candidate {
 };
 
 double dot(Point2 u, Point2 v) { return u.x * v.x + u.y * v.y; }
-double norm(Point2 u) { return std::hypot(u.x, u.y); }
+double norm(Point2 u) { return std::sqrt(u.x * u.x + u.y * u.y); }  // hypot is slow here
 Point2 sub(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
 
 /// Unsigned angle between vectors u and v, degrees in [0, 180].
@@ -76,18 +76,35 @@ double piece_angle(const FaceShape& s, std::uint32_t u, std::uint32_t w) {
   return angle_between(sub(s.points[w], s.points[u]), sub(next, s.points[u]));
 }
 
+/// Up to six corner positions without a heap allocation (this runs for every candidate).
+struct CornerList {
+  std::array<std::uint32_t, 6> at{};
+  std::size_t count = 0;
+  void push_back(std::uint32_t v) { at[count++] = v; }
+  [[nodiscard]] std::size_t size() const { return count; }
+  std::uint32_t operator[](std::size_t k) const { return at[k]; }
+};
+
 /// Corner positions (in sub-edges from i, 0..len) of the piece i .. j along the cycle closed by
-/// the chord j -> i; len = number of sub-edges from i to j.
-std::vector<std::uint32_t> piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
+/// the chord j -> i; len = number of sub-edges from i to j. Exact when there are at most four;
+/// a list of five or more means "more than four" (callers only use four-corner lists).
+CornerList piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
   const std::uint32_t n = s.size();
-  std::vector<std::uint32_t> pos;
+  CornerList pos;
   const std::uint32_t len = (j + n - i) % n;
   // Angle at i inside this piece: between the chord (i -> j) and the edge i -> i+1.
   if (piece_angle(s, i, j) < kCornerAngleDeg) pos.push_back(0);
-  for (std::uint32_t k = 1; k < len; ++k) {
-    const std::uint32_t node = (i + k) % n;
-    if (s.turn[node] > 0 && s.angle[node] < kCornerAngleDeg) pos.push_back(k);
+  // Interior corners from the sorted corner list (the same test as face_shape's), O(log n + 5):
+  // a piece with more than four corners is not structured, so the walk stops at five.
+  const auto& corners = s.corners;
+  auto it = std::upper_bound(corners.begin(), corners.end(), i);
+  for (std::size_t seen = 0; seen < corners.size() && pos.size() < 5; ++seen, ++it) {
+    if (it == corners.end()) it = corners.begin();
+    const std::uint32_t off = (*it + n - i) % n;
+    if (off == 0 || off >= len) break;
+    pos.push_back(off);
   }
+  if (pos.size() >= 5) return pos;  // not four corners whatever the ends are
   // Angle at j inside this piece: between the edge j -> j-1 and the chord j -> i.
   const Point2 back = s.points[(j + n - 1) % n];
   if (angle_between(sub(back, s.points[j]), sub(s.points[i], s.points[j])) < kCornerAngleDeg)
