@@ -32,6 +32,7 @@ struct MeshArgs {
   std::string output;
   std::string weights;
   bool no_smooth = false;
+  int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
   std::string stats;
   bool color_quality = false;
   std::uint64_t max_elements = mesh::MeshOptions{}.max_elements;
@@ -105,6 +106,10 @@ int run_mesh(const MeshArgs& args) {
   options.size = args.size;
   options.weights = parse_weights(args.weights);
   options.smooth = !args.no_smooth;
+  if (args.smooth_iterations < 0)
+    throw geometry::InputError("--smooth-iterations: must be >= 0, got " +
+                               std::to_string(args.smooth_iterations));
+  options.smoothing_iterations = args.smooth_iterations;
   options.max_elements = args.max_elements;
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto progress = [tty](const std::string& stage) {
@@ -133,6 +138,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
+  cmd->add_option("--smooth-iterations", args->smooth_iterations, "Smoothing sweeps (default 20)");
   cmd->add_flag("--color-quality", args->color_quality,
                 "Pictures: colour quads by scaled Jacobian, with a legend");
   cmd->add_option("--stats", args->stats, "Write quality figures and timings as JSON");

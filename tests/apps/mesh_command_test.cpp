@@ -96,6 +96,9 @@ TEST(MeshCommand, BadArgumentsAreRefused) {
   r = run_quadra("mesh '" + kLshape + "' -a 0.1 --weights 1,2 -o '" + temp("w.msh") + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("expected 4 comma-separated numbers"), std::string::npos) << r.err;
+  r = run_quadra("mesh '" + kLshape + "' -a 0.1 --smooth-iterations -1 -o '" + temp("w.msh") + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--smooth-iterations: must be >= 0, got -1"), std::string::npos) << r.err;
   r = run_quadra("mesh /nonexistent.poly.txt -a 0.1 -o '" + temp("w.msh") + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("/nonexistent.poly.txt"), std::string::npos) << r.err;
