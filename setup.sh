@@ -2,6 +2,7 @@
 # Quadra's one entry point for a fresh Debian 12 machine (run as root):
 #   ./setup.sh demo   install what is missing, build, run the main job on data/floorplan.poly.txt
 #   ./setup.sh test   install what is missing, build, run every test through ctest
+#   ./setup.sh sanitize   the same test suite, built with AddressSanitizer + UBSan (build-asan/)
 # Both are idempotent: packages already present are skipped, and the build is incremental.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -61,5 +62,11 @@ run_tests() {
 case "${1:-}" in
   demo) install_packages; build; run_demo ;;
   test) install_packages; build; run_tests ;;
-  *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+  sanitize)
+    install_packages
+    BUILD_DIR=${QUADRA_BUILD_DIR:-build-asan}
+    build -DQUADRA_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    run_tests
+    ;;
+  *) echo "usage: $0 demo|test|sanitize" >&2; exit 2 ;;
 esac
