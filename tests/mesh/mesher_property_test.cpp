@@ -18,6 +18,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/io/msh_writer.hpp"
+#include "mesh/meshcheck_support.hpp"
 #include "mesh/polygon_generators.hpp"
 #include "mesh/quad_mesher.hpp"
 
@@ -83,14 +84,11 @@ geometry::RawPolygon raw(const Rings& rings) {
   return r;
 }
 
-void write_poly_txt(const std::filesystem::path& path, const geometry::Polygon& p) {
-  std::ofstream out(path);
-  out.precision(17);
-  for (const Point2& v : p.outer.points) out << v.x << " " << v.y << "\n";
-  for (const auto& h : p.holes) {
-    out << "hole\n";
-    for (const Point2& v : h.points) out << v.x << " " << v.y << "\n";
-  }
+/// The validated polygon's rings, for the checker's input file.
+std::vector<std::vector<Point2>> rings_of(const geometry::Polygon& p) {
+  std::vector<std::vector<Point2>> rings{p.outer.points};
+  for (const auto& h : p.holes) rings.push_back(h.points);
+  return rings;
 }
 
 struct Family {
@@ -144,10 +142,8 @@ TEST(MesherProperties, ThousandGeneratedPolygons) {
         const auto msh = dir / ("quadra_property_" + std::to_string(meshed) + ".msh");
         const auto poly = dir / ("quadra_property_" + std::to_string(meshed) + ".poly.txt");
         write_msh(msh, m);
-        write_poly_txt(poly, p);
-        const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " " +
-                                msh.string() + " " + poly.string() + " > /dev/null 2>&1";
-        EXPECT_EQ(std::system(cmd.c_str()), 0) << what << ": " << msh;
+        test::write_poly_txt(poly, rings_of(p));
+        EXPECT_EQ(test::run_meshcheck(msh, poly), 0) << what << ": " << msh;
         ++checked_externally;
       }
     }

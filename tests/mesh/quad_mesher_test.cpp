@@ -17,6 +17,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/io/msh_writer.hpp"
+#include "mesh/meshcheck_support.hpp"
 #include "mesh/quality.hpp"
 
 namespace quadra::mesh {
@@ -68,12 +69,7 @@ void expect_valid(const QuadMesh& m, const geometry::Polygon& p, const std::stri
   EXPECT_NEAR(area, polygon_area(p), 1e-9 * std::abs(polygon_area(p))) << what;
 }
 
-int run_meshcheck(const std::filesystem::path& msh, const std::string& poly) {
-  const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " " +
-                          msh.string() + " " + poly + " > " + msh.string() + ".log 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+using test::run_meshcheck;
 
 class MesherOnPolygon : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
 

@@ -1,5 +1,6 @@
 // Quad quality: golden values (Verdict style) and agreement with meshcheck.
 #include "mesh/quality.hpp"
+#include "mesh/meshcheck_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -195,25 +196,9 @@ struct Meshcheck {
 };
 
 Meshcheck run_meshcheck(const fs::path& msh, const fs::path& poly) {
-  const fs::path out = msh.string() + ".json";
-  const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " '" +
-                          msh.string() + "' '" + poly.string() + "' --json '" + out.string() +
-                          "' > /dev/null";
   Meshcheck r;
-  const int rc = std::system(cmd.c_str());
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  std::ifstream in(out);
-  if (in) r.report = nlohmann::json::parse(in);
+  r.status = quadra::test::run_meshcheck(msh, poly, &r.report);
   return r;
-}
-
-void write_poly(const fs::path& path, const std::vector<std::vector<Point2>>& rings) {
-  std::ofstream out(path);
-  out.precision(17);
-  for (std::size_t r = 0; r < rings.size(); ++r) {
-    if (r) out << "hole\n";
-    for (const Point2& p : rings[r]) out << p.x << " " << p.y << "\n";
-  }
 }
 
 fs::path temp_dir(const std::string& name) {
@@ -228,7 +213,7 @@ void expect_matches_meshcheck(const QuadMesh& m, const std::vector<std::vector<P
   SCOPED_TRACE(name);
   const fs::path dir = temp_dir(name);
   write_msh(dir / "mesh.msh", m);
-  write_poly(dir / "poly.poly.txt", poly);
+  quadra::test::write_poly_txt(dir / "poly.poly.txt", poly);
   const Meshcheck mc = run_meshcheck(dir / "mesh.msh", dir / "poly.poly.txt");
   ASSERT_EQ(mc.status, expected_status) << mc.report.dump(1);
   const nlohmann::json& j = mc.report;

@@ -1,5 +1,6 @@
 // Structured grid through the DCEL ops, end to end: invariants, export, MSH, meshcheck.
 #include "mesh/structured_grid.hpp"
+#include "mesh/meshcheck_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -95,17 +96,6 @@ TEST(StructuredGrid, RejectsBadInput) {
   EXPECT_THROW((void)structured_grid({0, 0}, {1, -1}, 3, 3), std::invalid_argument);
 }
 
-int run_meshcheck(const fs::path& msh, const fs::path& poly, nlohmann::json* report) {
-  const fs::path out = msh.string() + ".json";
-  const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " '" +
-                          msh.string() + "' '" + poly.string() + "' --json '" + out.string() +
-                          "' > /dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(out);
-  if (in && report) *report = nlohmann::json::parse(in);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
 TEST(StructuredGrid, EndToEndMshPassesMeshcheck) {
   const Case c{{-0.5, 0.25}, {2.75, 1.5}, 13, 5};
   Dcel d = structured_grid(c.lo, c.hi, c.nx, c.ny);
@@ -125,7 +115,8 @@ TEST(StructuredGrid, EndToEndMshPassesMeshcheck) {
          << c.lo.x << " " << c.hi.y << "\n";
   }
   nlohmann::json j;
-  ASSERT_EQ(run_meshcheck(dir / "grid.msh", dir / "rect.poly.txt", &j), 0) << j.dump(1);
+  ASSERT_EQ(quadra::test::run_meshcheck(dir / "grid.msh", dir / "rect.poly.txt", &j), 0)
+      << j.dump(1);
   const QualityReport r = mesh_quality(m);
   EXPECT_EQ(j["quads"].get<std::size_t>(), 65u);
   EXPECT_NEAR(j["sj_min"].get<double>(), 1.0, 1e-12);

@@ -16,6 +16,7 @@
 #include "mesh/io/atomic_file.hpp"
 #include "mesh/io/msh_reader.hpp"
 #include "mesh/io/msh_writer.hpp"
+#include "mesh/meshcheck_support.hpp"
 #include "mesh/quality.hpp"
 
 namespace quadra::mesh {
@@ -79,26 +80,6 @@ std::vector<std::vector<Point2>> grid_polygon(const QuadMesh& m, int n, bool hol
     rings.push_back({p(c, c), p(c, c + 1), p(c + 1, c + 1), p(c + 1, c)});
   }
   return rings;
-}
-
-void write_poly(const fs::path& path, const std::vector<std::vector<Point2>>& rings) {
-  std::ofstream out(path);
-  out.precision(17);
-  for (std::size_t r = 0; r < rings.size(); ++r) {
-    if (r) out << "hole\n";
-    for (const Point2& p : rings[r]) out << p.x << " " << p.y << "\n";
-  }
-}
-
-int run_meshcheck(const fs::path& msh, const fs::path& poly, nlohmann::json* report) {
-  const fs::path out = msh.string() + ".json";
-  const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " '" +
-                          msh.string() + "' '" + poly.string() + "' --json '" + out.string() +
-                          "' > /dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(out);
-  if (in && report) *report = nlohmann::json::parse(in);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 using SegKey = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>;
@@ -187,9 +168,9 @@ TEST(Msh, WrittenFilesPassMeshcheckWithSameQuality) {
     const QuadMesh m = grid_with_hole(n, hole);
     const fs::path dir = temp_dir(hole ? "mc_hole" : "mc");
     write_msh(dir / "m.msh", m);
-    write_poly(dir / "p.poly.txt", grid_polygon(m, n, hole));
+    quadra::test::write_poly_txt(dir / "p.poly.txt", grid_polygon(m, n, hole));
     nlohmann::json j;
-    ASSERT_EQ(run_meshcheck(dir / "m.msh", dir / "p.poly.txt", &j), 0) << j.dump(1);
+    ASSERT_EQ(quadra::test::run_meshcheck(dir / "m.msh", dir / "p.poly.txt", &j), 0) << j.dump(1);
     const QualityReport r = mesh_quality(m);
     EXPECT_EQ(j["quads"].get<std::size_t>(), r.quads);
     EXPECT_NEAR(j["sj_min"].get<double>(), r.scaled_jacobian.min, 1e-9);
