@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -227,6 +228,94 @@ TEST(DecomposeConvex, NorwayIsFast) {
     std::cout << "[decompose] norway n=" << n << " faces=" << faces << " time=" << s * 1e3
               << " ms\n";
     EXPECT_LT(s, 3.0);
+  }
+}
+
+/// Chords added by decompose_convex: per construction line id (chord_line_id), the chord's
+/// interior half-edges (boundary ones carry a ring tag).
+std::map<std::uint32_t, std::vector<HalfedgeId>> chords_by_line(Dcel& d) {
+  auto ring_of = d.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
+  auto line = d.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  std::map<std::uint32_t, std::vector<HalfedgeId>> out;
+  for (std::uint32_t hi = 0; hi < d.halfedge_capacity(); ++hi) {
+    const HalfedgeId h{hi};
+    if (d.is_removed(h) || ring_of[h] != kNoTag) continue;
+    if (d.face_of(h) == kOuter) continue;
+    out[line[h]].push_back(h);
+  }
+  return out;
+}
+
+/// Decomposition of a data polygon at a with plan_boundary (as the pipeline does).
+Dcel decompose_file(const std::string& file, double a, Polygon* out = nullptr) {
+  const Polygon poly = geometry::load_polygon(file);
+  Dcel d = make_boundary_dcel(poly, plan_boundary(poly, a));
+  MeshOptions opt;
+  opt.size = a;
+  decompose_convex(d, opt);
+  check_decomposition(d, geometry::signed_area(poly), a, file);
+  if (out) *out = poly;
+  return d;
+}
+
+TEST(DecomposeConvex, DiagonalsChosenAtTheLShapesAndCombsReflexCorners) {
+  {
+    // L-shape: one chord from the reflex vertex (0.5, 0.5) along the extension of an
+    // incident edge; the code picks the vertical one, down to (0.5, 0).
+    Dcel d = decompose_file(QUADRA_TEST_DATA_DIR "/lshape.poly.txt", 0.05);
+    EXPECT_EQ(d.num_faces(), 2u);
+    const auto chords = chords_by_line(d);
+    ASSERT_EQ(chords.size(), 1u);
+    const auto& hs = chords.begin()->second;
+    ASSERT_FALSE(hs.empty());
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (HalfedgeId h : hs) {
+      const Point2 p = d.point(d.origin(h)), q = d.point(d.target(h));
+      EXPECT_EQ(p.x, q.x) << "chord piece not vertical";  // axis-parallel, exactly
+      for (Point2 v : {p, q})
+        xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y),
+        ymax = std::max(ymax, v.y);
+    }
+    EXPECT_EQ(xmin, 0.5);
+    EXPECT_EQ(xmax, 0.5);
+    EXPECT_EQ(ymin, 0.0);  // ends at (0.5, 0)
+    EXPECT_EQ(ymax, 0.5);  // starts at the reflex vertex (0.5, 0.5)
+    EXPECT_EQ(hs.size() % 2, 0u);  // both directions of every chord piece
+  }
+  {
+    // Comb: every chord axis-parallel, every face a rectangle (4 strict corners, all 90°).
+    Polygon poly;
+    const std::string file = QUADRA_TEST_DATA_DIR "/comb10.poly.txt";
+    const Polygon p0 = geometry::load_polygon(file);
+    const double a = std::sqrt(geometry::signed_area(p0) / 1e4);
+    Dcel d = decompose_file(file, a, &poly);
+    const auto chords = chords_by_line(d);
+    EXPECT_GE(chords.size(), 1u);
+    for (const auto& [id, hs] : chords)
+      for (HalfedgeId h : hs) {
+        const Point2 p = d.point(d.origin(h)), q = d.point(d.target(h));
+        EXPECT_TRUE(p.x == q.x || p.y == q.y)
+            << "chord " << id << " piece (" << p.x << ", " << p.y << ") -> (" << q.x << ", "
+            << q.y << ") is not axis-parallel";
+      }
+    std::uint32_t faces = 0;
+    for (std::uint32_t fi = 0; fi < d.face_capacity(); ++fi) {
+      const FaceId f{fi};
+      if (d.is_removed(f)) continue;
+      ++faces;
+      std::uint32_t strict = 0;
+      for (HalfedgeId h : d.face_halfedges(f)) {
+        const Point2 p = d.point(d.origin(d.prev(h))), v = d.point(d.origin(h)),
+                     n = d.point(d.target(h));
+        if (geometry::orientation(p, v, n) == 0) continue;
+        ++strict;
+        const double dp = (p.x - v.x) * (n.x - v.x) + (p.y - v.y) * (n.y - v.y);
+        EXPECT_EQ(dp, 0.0) << "face " << fi << ": corner at (" << v.x << ", " << v.y
+                           << ") is not a right angle";
+      }
+      EXPECT_EQ(strict, 4u) << "face " << fi << " is not a rectangle";
+    }
+    EXPECT_GE(faces, 2u);
   }
 }
 
