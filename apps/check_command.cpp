@@ -89,7 +89,7 @@ int run_check(const std::string& path, bool as_json) {
 
 void add_check_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check",
-                                 "read and validate a polygon; report counts, area, "
+                                 "Read and validate a polygon; report counts, area, "
                                  "orientation, reflex vertices and repairs");
   auto path = std::make_shared<std::string>();
   auto as_json = std::make_shared<bool>(false);

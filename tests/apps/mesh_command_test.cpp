@@ -124,4 +124,11 @@ TEST(QualityCommand, ReportsTheMeshItRead) {
   EXPECT_EQ(bad.status, 1);
 }
 
+TEST(Quadra, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run_quadra("").status, 2);
+  EXPECT_EQ(run_quadra("mesh").status, 2);
+  EXPECT_EQ(run_quadra("no-such-command").status, 2);
+  EXPECT_EQ(run_quadra("--help").status, 0);
+}
+
 }  // namespace
