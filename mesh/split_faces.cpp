@@ -26,6 +26,8 @@ namespace {
 constexpr std::uint32_t kTemplateLimit = 10;  // faces this small go to the templates
 constexpr std::uint32_t kSampleCount = 24;    // sampled chord starts besides the corners
 constexpr double kStructuredBonus = 0.5;      // cost credit per structured piece a split yields
+constexpr double kCentreMargin = 0.05;  // Y centre: min distance to the feet's sides / their length
+constexpr std::uint32_t kLargeYFace = 150;  // Y splitter: faces this large judged at that centre
 constexpr double kPeelSkewDeg = 30.0;  // peel chords: patch angles at its ends within 90° ± this
 constexpr double kPeelRatio = 1.2;  // peel chords: m·a and the chord length within this factor
 
@@ -268,6 +270,37 @@ struct YSplit {
   Point2 centre;                          ///< the interior node
 };
 
+/// The point nearest (least squares) to the three lines through the feet perpendicular to
+/// their sides, so the spokes meet the sides at near-right angles (the incenter when the feet
+/// are the incircle's touch points); nullopt if the system is degenerate or the point is not
+/// well inside the feet's triangle (doubles; the caller checks the result exactly).
+std::optional<Point2> perpendicular_centre(const FaceShape& s, const std::array<std::uint32_t, 3>& foot) {
+  const std::uint32_t n = s.size();
+  double a00 = 0, a01 = 0, a11 = 0, b0 = 0, b1 = 0;
+  std::array<Point2, 3> f;
+  for (int j = 0; j < 3; ++j) {
+    f[j] = s.points[foot[j]];
+    Point2 t = sub(s.points[(foot[j] + 1) % n], s.points[(foot[j] + n - 1) % n]);
+    const double l = norm(t);
+    if (!(l > 0.0)) return std::nullopt;
+    t = {t.x / l, t.y / l};
+    // (c - f)·t = 0  ->  t tᵀ c = t tᵀ f
+    a00 += t.x * t.x, a01 += t.x * t.y, a11 += t.y * t.y;
+    const double tf = t.x * f[j].x + t.y * f[j].y;
+    b0 += t.x * tf, b1 += t.y * tf;
+  }
+  const double det = a00 * a11 - a01 * a01;
+  if (!(det > 1e-6)) return std::nullopt;
+  const Point2 c{(a11 * b0 - a01 * b1) / det, (a00 * b1 - a01 * b0) / det};
+  for (int j = 0; j < 3; ++j) {
+    const Point2 p = f[j], q = f[(j + 1) % 3];
+    const double cr = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
+    const double e = norm(sub(q, p));
+    if (!(cr > kCentreMargin * e * e)) return std::nullopt;
+  }
+  return c;
+}
+
 std::optional<YSplit> y_splitter(const FaceShape& s, double a) {
   if (s.corners.size() != 3) return std::nullopt;
   const auto n = side_counts(s);
@@ -281,16 +314,33 @@ std::optional<YSplit> y_splitter(const FaceShape& s, double a) {
   for (int j = 0; j < 3; ++j) y.foot[j] = (s.corners[j] + std::uint32_t(x[j])) % size;
   for (int j = 0; j < 3; ++j) y.spoke[j] = std::uint32_t(x[(j + 1) % 3]);
   const Point2 m0 = s.points[y.foot[0]], m1 = s.points[y.foot[1]], m2 = s.points[y.foot[2]];
-  y.centre = {(m0.x + m1.x + m2.x) / 3.0, (m0.y + m1.y + m2.y) / 3.0};
-  // The patches are convex only if the centre is strictly inside the feet's triangle.
   using geometry::orientation;
-  if (orientation(m0, m1, y.centre) <= 0 || orientation(m1, m2, y.centre) <= 0 ||
-      orientation(m2, m0, y.centre) <= 0)
+  // The patches are convex only if the centre is strictly inside the feet's triangle; spoke
+  // counts far from the spokes' lengths would give badly stretched grids.
+  auto acceptable = [&](Point2 c) {
+    if (orientation(m0, m1, c) <= 0 || orientation(m1, m2, c) <= 0 || orientation(m2, m0, c) <= 0)
+      return false;
+    for (int j = 0; j < 3; ++j) {
+      const double ratio = norm(sub(s.points[y.foot[j]], c)) / (a * y.spoke[j]);
+      if (ratio < 0.5 || ratio > 2.0) return false;
+    }
+    return true;
+  };
+  // The centre goes where the spokes meet the sides at near-right angles, if that point is
+  // well inside the feet's triangle and passes the checks; else to the feet's centroid. On a
+  // large face a Y whose spokes misfit their counts at that natural centre is refused (the
+  // centroid could pass the length check only by a skewed Y: star5's sharp tips), and the
+  // diagonal splitter takes the face.
+  const Point2 centroid{(m0.x + m1.x + m2.x) / 3.0, (m0.y + m1.y + m2.y) / 3.0};
+  const auto perpendicular = perpendicular_centre(s, y.foot);
+  if (perpendicular && acceptable(*perpendicular)) {
+    y.centre = *perpendicular;
+  } else if (perpendicular && s.size() >= kLargeYFace) {
     return std::nullopt;
-  // Spoke counts far from the spokes' lengths would give badly stretched grids.
-  for (int j = 0; j < 3; ++j) {
-    const double ratio = norm(sub(s.points[y.foot[j]], y.centre)) / (a * y.spoke[j]);
-    if (ratio < 0.5 || ratio > 2.0) return std::nullopt;
+  } else if (acceptable(centroid)) {
+    y.centre = centroid;
+  } else {
+    return std::nullopt;
   }
   return y;
 }
