@@ -28,6 +28,7 @@ constexpr std::uint32_t kSampleCount = 24;    // sampled chord starts besides th
 constexpr double kStructuredBonus = 0.5;      // cost credit per structured piece a split yields
 constexpr double kCentreMargin = 0.05;  // Y centre: min distance to the feet's sides / their length
 constexpr std::uint32_t kLargeYFace = 150;  // Y splitter: faces this large judged at that centre
+constexpr double kLargeYMinRatio = 0.65;  // ... and their spokes at least this fraction of count·a
 constexpr double kPeelSkewDeg = 30.0;  // peel chords: patch angles at its ends within 90° ± this
 constexpr double kPeelRatio = 1.2;  // peel chords: m·a and the chord length within this factor
 
@@ -316,13 +317,14 @@ std::optional<YSplit> y_splitter(const FaceShape& s, double a) {
   const Point2 m0 = s.points[y.foot[0]], m1 = s.points[y.foot[1]], m2 = s.points[y.foot[2]];
   using geometry::orientation;
   // The patches are convex only if the centre is strictly inside the feet's triangle; spoke
-  // counts far from the spokes' lengths would give badly stretched grids.
+  // counts far from the spokes' lengths would give badly stretched grids (on a large face,
+  // spokes shorter than 0.65 of count·a already do: smoothing cannot undo it there).
   auto acceptable = [&](Point2 c) {
     if (orientation(m0, m1, c) <= 0 || orientation(m1, m2, c) <= 0 || orientation(m2, m0, c) <= 0)
       return false;
     for (int j = 0; j < 3; ++j) {
       const double ratio = norm(sub(s.points[y.foot[j]], c)) / (a * y.spoke[j]);
-      if (ratio < 0.5 || ratio > 2.0) return false;
+      if (ratio < (s.size() >= kLargeYFace ? kLargeYMinRatio : 0.5) || ratio > 2.0) return false;
     }
     return true;
   };
