@@ -59,7 +59,7 @@ QuadMesh to_quad_mesh(const Dcel& dcel, const Attribute<HalfedgeId, std::uint32_
 }
 
 QuadMesh to_quad_mesh(Dcel& dcel) {
-  const auto ring = dcel.halfedge_attribute<std::uint32_t>(kRingAttributeName, 0u);
+  const auto ring = dcel.halfedge_attribute<std::uint32_t>(kRingAttribute, 0u);
   return to_quad_mesh(dcel, &ring);
 }
 

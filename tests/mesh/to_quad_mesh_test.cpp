@@ -58,7 +58,7 @@ TEST(ToQuadMesh, HoleRingsFromTheRingAttribute) {
   const std::vector<Point2> outer = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
   const std::vector<Point2> hole = {{1, 1}, {1, 2}, {2, 2}, {2, 1}};  // clockwise
   Dcel d = Dcel::from_rings({outer, hole}, {{0, 1, 2, 3}, {0, 1, 2, 3}});
-  auto ring = d.halfedge_attribute<std::uint32_t>(kRingAttributeName, kNoTag);
+  auto ring = d.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
   const FaceId f{0};
   ASSERT_EQ(d.face(f).inner.size(), 1u);
   for (HalfedgeId h : d.face_halfedges(f)) ring[h] = ring[d.twin(h)] = 0;
