@@ -247,6 +247,9 @@ class Smoother {
     const Point2 p = pos_[n];
     if (!prepare(ws)) return false;  // every candidate would be invalid
     const LocalQuality old = local_quality(p, ws);
+    // Every incident quad already has scaled Jacobian 1 (a rectangle): nothing can improve, so
+    // skip the candidates (structured grids of orthogonal polygons cost nothing here).
+    if (old.valid && old.min_sj >= 1.0) return false;
     auto try_towards = [&](const Point2& target) {
       for (double t : {1.0, 0.5, 0.25, 0.125}) {
         const Point2 cand = towards(p, target, t);
