@@ -44,6 +44,9 @@ class Peeler {
     const auto hes = dcel.face_halfedges(f);
     if (hes.size() != plan.num_boundary) throw std::logic_error("fill plan: face size mismatch");
     const std::uint32_t nb = plan.num_boundary;
+    // Sized once: rehashing these maps dominated the fill of large structured grids.
+    edges_.reserve(2 * plan.quads.size() + nb);
+    adjacency_.reserve(2 * plan.quads.size() + nb);
     for (std::uint32_t k = 0; k < nb; ++k) {
       ids_[k] = dcel.origin(hes[k]);
       edges_[edge_key(k, (k + 1) % nb)] = hes[k];
@@ -91,7 +94,8 @@ class Peeler {
   /// none or it is not one contiguous arc, cycle size if all edges exist.
   std::pair<std::size_t, std::size_t> arc(const std::vector<std::uint32_t>& v) const {
     const std::size_t n = v.size();
-    std::vector<bool> ex(n);
+    std::array<bool, 8> ex{};  // cycles here are quads (4) or two quads' union (6)
+    if (n > ex.size()) throw std::logic_error("fill plan: arc of a cycle longer than 8");
     std::size_t count = 0;
     for (std::size_t e = 0; e < n; ++e) count += (ex[e] = exists(v[e], v[(e + 1) % n]));
     if (count == 0 || count == n) return {0, count};
