@@ -14,14 +14,15 @@
 
 namespace quadra::test {
 
-/// Runs meshcheck on msh against poly; fills *report with its --json output when given.
-/// Returns its exit status (0 valid, 1 invalid, 2 unreadable), -1 if it did not exit normally.
+/// Runs meshcheck on msh against poly (extra: more options, e.g. "--size 0.01"); fills *report
+/// with its --json output when given. Returns its exit status (0 valid, 1 invalid,
+/// 2 unreadable), -1 if it did not exit normally.
 inline int run_meshcheck(const std::filesystem::path& msh, const std::filesystem::path& poly,
-                         nlohmann::json* report = nullptr) {
+                         nlohmann::json* report = nullptr, const std::string& extra = "") {
   const std::filesystem::path out = msh.string() + ".json";
   const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " '" +
-                          msh.string() + "' '" + poly.string() + "' --json '" + out.string() +
-                          "' > '" + msh.string() + ".log' 2>&1";
+                          msh.string() + "' '" + poly.string() + "' " + extra + " --json '" +
+                          out.string() + "' > '" + msh.string() + ".log' 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream in(out);
   if (in && report) *report = nlohmann::json::parse(in);

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -85,7 +87,17 @@ TEST_P(MesherOnPolygon, AllQuadValidAndPassesMeshcheck) {
   const auto tmp = std::filesystem::temp_directory_path() /
                    ("quadra_mesher_" + std::string(name) + "_" + std::to_string(target) + ".msh");
   write_msh(tmp, r.mesh);
-  EXPECT_EQ(run_meshcheck(tmp, data_path(name)), 0) << "see " << tmp << ".log";
+  nlohmann::json report;
+  char size[32];
+  std::snprintf(size, sizeof size, "--size %.17g", opt.size);
+  EXPECT_EQ(run_meshcheck(tmp, data_path(name), &report, size), 0) << "see " << tmp << ".log";
+  // The element size is honoured: median edge length within [0.8 a, 1.25 a] (at coarse sizes
+  // the coastlines' own edges, much shorter than a, dominate, so only from 3000 quads up).
+  if (target >= 3000) {
+    const double median = report.value("edge_over_size_median", 0.0);
+    EXPECT_GE(median, 0.8) << name;
+    EXPECT_LE(median, 1.25) << name;
+  }
   const QualityReport q = mesh_quality(r.mesh);
   EXPECT_EQ(q.invalid, 0u);
   EXPECT_GT(q.scaled_jacobian.min, 0.0);
@@ -93,7 +105,7 @@ TEST_P(MesherOnPolygon, AllQuadValidAndPassesMeshcheck) {
 
 INSTANTIATE_TEST_SUITE_P(Bundled, MesherOnPolygon,
                          ::testing::Combine(::testing::ValuesIn(kPolygons),
-                                            ::testing::Values(300, 3000)));
+                                            ::testing::Values(300, 3000, 10000)));
 
 TEST(Mesher, PolygonWithHolesAtSeveralSizes) {
   const std::string poly = std::string(QUADRA_TEST_SOURCE_DIR) + "/data/good/two_holes.poly.txt";
