@@ -97,6 +97,16 @@ void fill_face(Dcel& dcel, FaceId f, double /*a*/) {
   const std::vector<Point2> ring = face_points(dcel, f);
   check_fillable(f, ring, flat_by_construction(dcel, f));
   if (is_strictly_convex_quad(ring)) return;
+  if (const auto corners = structured_corners(ring)) {
+    // The structured grid goes in row by row: the general peeler's bookkeeping is not needed.
+    FillPlan grid = structured_plan(ring, *corners);
+    if (robust(grid)) {
+      const std::size_t nr = ring.size();
+      insert_structured_plan(dcel, f, grid, ((*corners)[1] + nr - (*corners)[0]) % nr,
+                             ((*corners)[2] + nr - (*corners)[1]) % nr);
+      return;
+    }
+  }
   FillPlan plan;
   try {
     plan = choose_plan(ring);
