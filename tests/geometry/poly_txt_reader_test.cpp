@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/reader_support.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -15,14 +17,7 @@ g::RawPolygon read(const std::string& text) {
   std::istringstream in(text);
   return g::read_poly_txt(in, "t.poly.txt");
 }
-std::string error_of(const std::string& text) {
-  try {
-    read(text);
-  } catch (const g::InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& text) { return quadra::test::error_of(read, text); }
 }  // namespace
 
 TEST(PolyTxtReader, RingsCommentsSeparatorsAndLines) {
@@ -68,7 +63,9 @@ TEST(PolyTxtReader, NanAndInfinityParseForValidation) {
 }
 
 TEST(PolyTxtReader, ByteOrderMarkAndCrLf) {
-  const auto poly = read("\xEF\xBB\xBF" "0 0\r\n1 0\r\nhole\r\n0.5 0.5\r\n");
+  const auto poly = read(
+      "\xEF\xBB\xBF"
+      "0 0\r\n1 0\r\nhole\r\n0.5 0.5\r\n");
   ASSERT_EQ(poly.rings.size(), 2u);
   EXPECT_EQ(poly.rings[0].points[0], (g::Point2{0, 0}));
   EXPECT_EQ(poly.rings[1].points[0], (g::Point2{0.5, 0.5}));

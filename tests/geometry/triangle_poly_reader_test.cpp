@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/reader_support.hpp"
+
 #include <sstream>
 
 #include "geometry/input_error.hpp"
@@ -17,14 +19,7 @@ g::RawPolygon read(const std::string& text) {
   std::istringstream in(text);
   return g::read_triangle_poly(in, "t.poly");
 }
-std::string error_of(const std::string& text) {
-  try {
-    read(text);
-  } catch (const g::InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& text) { return quadra::test::error_of(read, text); }
 }  // namespace
 
 TEST(TrianglePolyReader, SquareWithHoleFromFile) {

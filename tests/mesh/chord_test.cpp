@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh/ring_support.hpp"
+
 #include <cmath>
 
 #include "mesh/boundary_subdivision.hpp"
@@ -34,13 +36,7 @@ TEST(ParityChordCount, AlwaysMatchesParity) {
     }
 }
 
-geometry::Ring ring(std::vector<Point2> pts) {
-  geometry::Ring r;
-  r.points = std::move(pts);
-  for (std::uint32_t i = 0; i < r.points.size(); ++i)
-    r.source_vertex.push_back(i), r.source_edge.push_back(i);
-  return r;
-}
+using test::ring;
 
 /// The half-edge of a bounded face leaving the node at p.
 HalfedgeId corner_at(const Dcel& d, Point2 p) {

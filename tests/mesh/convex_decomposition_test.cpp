@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh/ring_support.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -24,13 +26,7 @@ namespace {
 
 using geometry::Polygon;
 
-geometry::Ring ring(std::vector<Point2> pts) {
-  geometry::Ring r;
-  r.points = std::move(pts);
-  for (std::uint32_t i = 0; i < r.points.size(); ++i)
-    r.source_vertex.push_back(i), r.source_edge.push_back(i);
-  return r;
-}
+using test::ring;
 
 /// Unit-ish square with two clockwise square holes.
 Polygon square_with_two_holes() {
@@ -278,8 +274,8 @@ TEST(DecomposeConvex, DiagonalsChosenAtTheLShapesAndCombsReflexCorners) {
     }
     EXPECT_EQ(xmin, 0.5);
     EXPECT_EQ(xmax, 0.5);
-    EXPECT_EQ(ymin, 0.0);  // ends at (0.5, 0)
-    EXPECT_EQ(ymax, 0.5);  // starts at the reflex vertex (0.5, 0.5)
+    EXPECT_EQ(ymin, 0.0);          // ends at (0.5, 0)
+    EXPECT_EQ(ymax, 0.5);          // starts at the reflex vertex (0.5, 0.5)
     EXPECT_EQ(hs.size() % 2, 0u);  // both directions of every chord piece
   }
   {
@@ -295,8 +291,8 @@ TEST(DecomposeConvex, DiagonalsChosenAtTheLShapesAndCombsReflexCorners) {
       for (HalfedgeId h : hs) {
         const Point2 p = d.point(d.origin(h)), q = d.point(d.target(h));
         EXPECT_TRUE(p.x == q.x || p.y == q.y)
-            << "chord " << id << " piece (" << p.x << ", " << p.y << ") -> (" << q.x << ", "
-            << q.y << ") is not axis-parallel";
+            << "chord " << id << " piece (" << p.x << ", " << p.y << ") -> (" << q.x << ", " << q.y
+            << ") is not axis-parallel";
       }
     std::uint32_t faces = 0;
     for (std::uint32_t fi = 0; fi < d.face_capacity(); ++fi) {
