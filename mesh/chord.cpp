@@ -1,6 +1,7 @@
 // Chords: the edges that the decomposition and the splitters add, subdivided with parity.
 #include "mesh/chord.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -60,6 +61,17 @@ std::uint32_t cycle_distance(const Dcel& dcel, HalfedgeId ei, HalfedgeId ej) {
     if (n > dcel.halfedge_capacity()) throw std::logic_error("cycle_distance: not on one cycle");
   }
   return n;
+}
+
+bool cuts_needle(Point2 at, Point2 e, Point2 q) {
+  const double ux = e.x - at.x, uy = e.y - at.y, dx = q.x - at.x, dy = q.y - at.y;
+  return ux * dx + uy * dy > 0.0 &&
+         std::abs(ux * dy - uy * dx) < kMinSplitSine * std::hypot(ux, uy) * std::hypot(dx, dy);
+}
+
+double chord_clearance(double a, double magnitude) {
+  const double m = std::abs(magnitude);
+  return std::max(1e-6 * a, 64.0 * (std::nextafter(m, INFINITY) - m));
 }
 
 }  // namespace quadra::mesh

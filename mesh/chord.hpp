@@ -55,6 +55,20 @@ FaceId add_chord(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej, std::uint32
 FaceId add_chord_through(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej,
                          const std::vector<Point2>& interior);
 
+/// Conditioning of chords (floating point, a preference; validity stays exact). A collinear run
+/// of the input, rounded off its line, lets an exactly valid chord pass a node at 1e-17 and
+/// leave a sliver no double fits in. A well-conditioned chord cuts off no angle with a sine
+/// below kMinSplitSine and keeps chord_clearance from the nodes it does not end at.
+inline constexpr double kMinSplitSine = 1e-6;
+
+/// True if the chord from `at` towards q leaves, beside the edge from `at` to e, an angle whose
+/// sine is below kMinSplitSine (an angle near 180° is fine: that node becomes flat).
+[[nodiscard]] bool cuts_needle(Point2 at, Point2 e, Point2 q);
+
+/// Least distance a well-conditioned chord keeps from nodes and edges it does not end on:
+/// max(1e-6 · a, 64 ulps of `magnitude`), magnitude the largest |coordinate| near the chord.
+[[nodiscard]] double chord_clearance(double a, double magnitude);
+
 /// Number of half-edges from ei (inclusive) to ej (exclusive) along their common cycle.
 std::uint32_t cycle_distance(const Dcel& dcel, HalfedgeId ei, HalfedgeId ej);
 

@@ -43,6 +43,11 @@ constexpr double kRayClamp = 0.25;
 constexpr double kOffAxisPenalty = 4.0;
 
 double cross(Point2 p, Point2 q) { return p.x * q.y - p.y * q.x; }
+
+/// The chord from c.at towards q cuts a needle beside either edge of the corner (chord.hpp).
+bool cuts_needle(const Corner& c, Point2 q) {
+  return mesh::cuts_needle(c.at, c.prev, q) || mesh::cuts_needle(c.at, c.next, q);
+}
 double dist(Point2 p, Point2 q) { return std::hypot(q.x - p.x, q.y - p.y); }
 Point2 lerp(Point2 p, Point2 q, double t) { return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; }
 
@@ -81,6 +86,9 @@ class Decomposer {
       hi_x = std::max(hi_x, p.x), hi_y = std::max(hi_y, p.y);
     }
     diag_ = 2.0 * std::hypot(hi_x - lo_x, hi_y - lo_y) + 1.0;
+    // Strict mode: chords keep this distance from edges they do not end on (chord.hpp).
+    clearance_ = chord_clearance(
+        a_, std::max({std::abs(lo_x), std::abs(lo_y), std::abs(hi_x), std::abs(hi_y)}));
     detect_grid();
   }
 
@@ -253,17 +261,21 @@ class Decomposer {
     for_cycle(hole, [&](HalfedgeId h) { corners.push_back(h); });
     Candidate best;
     HalfedgeId best_from;
-    for (std::uint32_t k = kNearest;; k *= 2) {
-      for (HalfedgeId c : corners) {
-        const Corner cv = corner_of(d_, c);
-        for (NodeId u : nodes_.nearest(cv.at, k)) {
-          d_.for_each_outgoing(u, [&](HalfedgeId g) {
-            if (d_.face_of(g) != f || cycle_[g.idx()] != 0) return;
-            if (evaluate_bridge(c, cv, g, best)) best_from = c;
-          });
+    for (const bool strict : {true, false}) {
+      strict_ = strict;
+      for (std::uint32_t k = kNearest; !best.found(); k *= 2) {
+        for (HalfedgeId c : corners) {
+          const Corner cv = corner_of(d_, c);
+          for (NodeId u : nodes_.nearest(cv.at, k)) {
+            d_.for_each_outgoing(u, [&](HalfedgeId g) {
+              if (d_.face_of(g) != f || cycle_[g.idx()] != 0) return;
+              if (evaluate_bridge(c, cv, g, best)) best_from = c;
+            });
+          }
         }
+        if (k >= nodes_.size()) break;
       }
-      if (best.found() || k >= nodes_.size()) break;
+      if (best.found()) break;
     }
     if (!best.found()) return false;
     HalfedgeId h = best_from;
@@ -286,7 +298,8 @@ class Decomposer {
     if (!in_open_wedge(cv, cu.at) || !in_open_wedge(cu, cv.at)) return false;
     const double len = dist(cv.at, cu.at);
     auto m = std::uint32_t(std::max(1.0, std::round(len / a_)));
-    if (grid_ && axis_parallel(cv.at, cu.at)) m = std::max<std::uint32_t>(1, grid_count(cv.at, cu.at));
+    if (grid_ && axis_parallel(cv.at, cu.at))
+      m = std::max<std::uint32_t>(1, grid_count(cv.at, cu.at));
     double cost = opt_.weights.angle * angle_term(cv, cu) +
                   opt_.weights.length * length_term(len, a_) +
                   opt_.weights.factor * factor_term(len, a_, m) + axis_penalty(cv.at, cu.at);
@@ -296,6 +309,7 @@ class Decomposer {
     if (!(cost < best.cost)) return false;
     if (!edges_.segment_clear(cv.at, cu.at, d_.origin(c), d_.origin(g))) return false;
     if (!pieces_valid(cv, cu, d_.origin(c), d_.origin(g), m, false, nullptr)) return false;
+    if (!conditioned(cv, cu, d_.origin(c), d_.origin(g))) return false;
     best = Candidate{cost, g, false, 0.0, m};
     return true;
   }
@@ -355,6 +369,27 @@ class Decomposer {
 
   // ---- reflex resolution -------------------------------------------------------------------
   void resolve(HalfedgeId c) {
+    strict_ = true;
+    Candidate best = best_chord(c);
+    if (!best.found()) {
+      strict_ = false;  // no well-conditioned chord: any exactly valid one
+      best = best_chord(c);
+    }
+    if (!best.found()) {
+      const Corner cv = corner_of(d_, c);
+      std::ostringstream os;
+      os.precision(17);
+      os << "no valid chord for a reflex corner (half-edge " << c.idx() << ", prev (" << cv.prev.x
+         << ", " << cv.prev.y << "), next (" << cv.next.x << ", " << cv.next.y << "), face size "
+         << d_.face_size(d_.face_of(c)) << ")";
+      fail(d_.origin(c), os.str());
+    }
+    const HalfedgeId g = best.ray ? split_for_ray(best) : best.target;
+    commit_chord(c, g, best.m);
+  }
+
+  /// The cheapest chord for reflex corner c under the current conditioning mode.
+  [[nodiscard]] Candidate best_chord(HalfedgeId c) const {
     const FaceId f = d_.face_of(c);
     const Corner cv = corner_of(d_, c);
     Candidate best;
@@ -373,16 +408,15 @@ class Decomposer {
         if (d_.origin(g) != d_.origin(c)) evaluate_node(c, cv, g, best);
       });
     }
-    if (!best.found()) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "no valid chord for a reflex corner (half-edge " << c.idx() << ", prev (" << cv.prev.x
-         << ", " << cv.prev.y << "), next (" << cv.next.x << ", " << cv.next.y << "), face size "
-         << d_.face_size(f) << ")";
-      fail(d_.origin(c), os.str());
-    }
-    const HalfedgeId g = best.ray ? split_for_ray(best) : best.target;
-    commit_chord(c, g, best.m);
+    return best;
+  }
+
+  /// Strict mode only: the chord cuts no needle at either end and keeps its clearance.
+  [[nodiscard]] bool conditioned(const Corner& cv, const Corner& cu, NodeId nv, NodeId nu,
+                                 std::uint32_t skip_edge = kNoTag) const {
+    if (!strict_) return true;
+    return !cuts_needle(cv, cu.at) && !cuts_needle(cu, cv.at) &&
+           edges_.segment_has_clearance(cv.at, cu.at, nv, nu, clearance_, skip_edge);
   }
 
   /// Exact checks of the chord as it will be built: its m − 1 sub-nodes are rounded, so the
@@ -426,6 +460,7 @@ class Decomposer {
     if (!(cost < best.cost)) return;
     if (!edges_.segment_clear(cv.at, cu.at, d_.origin(c), d_.origin(g))) return;
     if (!pieces_valid(cv, cu, d_.origin(c), d_.origin(g), m, true, nullptr)) return;
+    if (!conditioned(cv, cu, d_.origin(c), d_.origin(g))) return;
     best = Candidate{cost, g, false, 0.0, m};
   }
 
@@ -451,8 +486,10 @@ class Decomposer {
     // Bisector: the outgoing direction turned counter-clockwise by half the interior angle.
     const double half = 0.5 * corner_angle_deg(cv) * (3.14159265358979323846 / 180.0);
     const double ox = cv.next.x - cv.at.x, oy = cv.next.y - cv.at.y;
-    evaluate_ray_direction(c, cv, {ox * std::cos(half) - oy * std::sin(half),
-                                   ox * std::sin(half) + oy * std::cos(half)}, true, best);
+    evaluate_ray_direction(
+        c, cv,
+        {ox * std::cos(half) - oy * std::sin(half), ox * std::sin(half) + oy * std::cos(half)},
+        true, best);
     // Extensions of both incident edges: the cut that makes rectangles of orthogonal shapes.
     evaluate_ray_direction(c, cv, {cv.at.x - cv.prev.x, cv.at.y - cv.prev.y}, false, best);
     evaluate_ray_direction(c, cv, {cv.at.x - cv.next.x, cv.at.y - cv.next.y}, false, best);
@@ -508,6 +545,7 @@ class Decomposer {
     if (!edges_.segment_clear(cv.at, r.at, d_.origin(c), NodeId{}, edge_of(e))) return false;
     if (geometry::segments_intersect(cv.at, r.at, r.far_a, r.far_b)) return false;
     if (!pieces_valid(cv, cu, d_.origin(c), NodeId{}, m, true, &r, edge_of(e))) return false;
+    if (!conditioned(cv, cu, d_.origin(c), NodeId{}, edge_of(e))) return false;
     best = Candidate{cost, e, true, s, m};
     return true;
   }
@@ -607,8 +645,10 @@ class Decomposer {
   EdgeIndex edges_;
   NodeIndex nodes_;
   double diag_ = 0.0;
-  bool grid_ = false;              ///< boundary on stations (plan_boundary): see detect_grid
-  std::vector<double> gx_, gy_;    ///< grid mode: the stations (sorted node coordinates)
+  double clearance_ = 0.0;            ///< strict mode: least distance of a chord from other edges
+  bool strict_ = true;                ///< only well-conditioned chords (chord.hpp)
+  bool grid_ = false;                 ///< boundary on stations (plan_boundary): see detect_grid
+  std::vector<double> gx_, gy_;       ///< grid mode: the stations (sorted node coordinates)
   std::vector<std::uint8_t> parity_;  ///< per half-edge: position along its face cycle mod 2
   std::vector<std::uint32_t> cycle_;  ///< hole phase: 0 joined, i + 1 pending hole i
   std::vector<double> area_;          ///< per face: signed area (scores only)

@@ -8,15 +8,14 @@
 
 namespace quadra::mesh {
 
-
 /// A snapshot of a face's outer cycle with per-node geometry.
 struct FaceShape {
   std::vector<HalfedgeId> halfedges;  ///< cycle, halfedges[i] leaves node i
   std::vector<Point2> points;         ///< points[i] = origin of halfedges[i]
-  std::vector<int> turn;  ///< exact orientation(prev, cur, next): +1 convex, 0 flat, -1 reflex
-  std::vector<double> angle;          ///< interior angle at node i, degrees
+  std::vector<int> turn;      ///< exact orientation(prev, cur, next): +1 convex, 0 flat, -1 reflex
+  std::vector<double> angle;  ///< interior angle at node i, degrees
   std::vector<std::uint32_t> corners;  ///< indices with angle < kCornerAngleDeg, ascending
-  double area = 0.0;                  ///< signed area (> 0 for a bounded face)
+  double area = 0.0;                   ///< signed area (> 0 for a bounded face)
 
   /// Number of nodes (= half-edges) of the cycle.
   [[nodiscard]] std::uint32_t size() const { return std::uint32_t(points.size()); }
@@ -33,5 +32,10 @@ std::vector<std::uint32_t> side_counts(const FaceShape& shape);
 /// True if the open chord between nodes i and j of a face with no reflex node lies strictly
 /// inside it: both arcs between i and j contain a node with a strict (exact) turn.
 bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j);
+
+/// Floating point, for a chord that chord_is_interior accepts: it is well-conditioned
+/// (chord.hpp) — it cuts off no needle at i or j, and the four nodes next to its ends keep
+/// chord_clearance(a, ·) from its line, so neither piece is a rounding-level sliver. O(1).
+bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t j, double a);
 
 }  // namespace quadra::mesh

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "geometry/input_error.hpp"
+#include "geometry/validate.hpp"
 #include "mesh/boundary_subdivision.hpp"
 #include "mesh/convex_decomposition.hpp"
 #include "mesh/deadline.hpp"
@@ -47,6 +48,41 @@ void timed(StageTimes* times, const StageCallback& on_stage, const char* name, F
 
 /// Smallest size a, in ulps of the largest coordinate, that check_size accepts.
 constexpr double kMinUlpsPerSize = 1024.0;
+
+/// Least height of the quads at a sharp corner, in ulps of its coordinates (check_sharp_corners).
+constexpr double kMinUlpsAtCorner = 8.0;
+
+/// Refuses a size at which the quads in a sharp convex corner would be only a few doubles high:
+/// the tip quad spans about min(a, incident edges) along the corner, so its height is that
+/// times sin θ / 2. Below kMinUlpsAtCorner ulps no strictly convex quad is representable there.
+void check_sharp_corners(const geometry::Polygon& polygon, double a) {
+  auto ring = [&](const geometry::Ring& r, std::size_t index) {
+    const std::size_t n = r.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto &p = r.points[(i + n - 1) % n], &v = r.points[i], &q = r.points[(i + 1) % n];
+      const double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
+      const double lu = std::hypot(ux, uy), lw = std::hypot(wx, wy);
+      const double sine = (uy * wx - ux * wy) / (lu * lw);      // > 0: a left (convex) turn
+      if (!(sine > 0.0) || ux * wx + uy * wy <= 0.0) continue;  // only convex corners < 90°
+      const double height = std::min({a, lu, lw}) * sine / 2.0;
+      const double m = std::max(std::abs(v.x), std::abs(v.y));
+      const double ulp = std::nextafter(m, INFINITY) - m;
+      if (height >= kMinUlpsAtCorner * ulp) continue;
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << geometry::ring_label(index) << " vertex " << r.source_vertex[i] << " at (" << v.x
+          << ", " << v.y << "): its corner of ";
+      msg.precision(3);
+      msg << std::asin(std::min(1.0, sine)) * 180.0 / 3.14159265358979323846
+          << " degrees is too sharp for the precision of the coordinates at a = " << a
+          << ": the quads in it would be " << height / ulp << " ulps (" << ulp << ") high, below "
+          << kMinUlpsAtCorner << "; use a larger size or move the polygon nearer the origin";
+      throw geometry::InputError(msg.str());
+    }
+  };
+  ring(polygon.outer, 0);
+  for (std::size_t h = 0; h < polygon.holes.size(); ++h) ring(polygon.holes[h], h + 1);
+}
 
 /// Refuses sizes that cannot give a sensible mesh, before any allocation.
 void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
@@ -86,6 +122,7 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
         << "); use a larger size or move the polygon nearer the origin";
     throw geometry::InputError(msg.str());
   }
+  check_sharp_corners(polygon, a);
   const double estimate = estimate_quads(polygon, a);
   if (estimate > double(options.max_elements)) {
     std::ostringstream msg;

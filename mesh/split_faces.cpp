@@ -234,7 +234,7 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
   auto consider = [&](std::uint32_t i, std::uint32_t j) {
     if (std::find(seen.begin(), seen.end(), j) != seen.end()) return;
     seen.push_back(j);
-    if (!chord_is_interior(s, i, j)) return;
+    if (!chord_is_interior(s, i, j) || !chord_is_conditioned(s, i, j, a)) return;
     const ChordTerms t(s, prefix, i, j, w);
     const std::uint32_t n1 = t.n1;
     const double len = t.len;
@@ -265,7 +265,7 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
         const std::uint32_t i = (s.corners[q] + k) % n;  // on side A
         const std::uint32_t j =
             (s.corners[(q + 3) % 4] + n - k) % n;  // on side C, k before its end
-        if (!chord_is_interior(s, i, j)) continue;
+        if (!chord_is_interior(s, i, j) || !chord_is_conditioned(s, i, j, a)) continue;
         const double len = norm(sub(s.points[j], s.points[i]));
         const std::uint32_t n1 = (j + n - i) % n;
         if (nD % 2 != n1 % 2 || nD >= n1 || nD >= n - n1) continue;

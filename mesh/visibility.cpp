@@ -105,6 +105,41 @@ bool EdgeIndex::segment_clear(Point2 p, Point2 q, NodeId np, NodeId nq,
   return true;
 }
 
+namespace {
+
+/// Distance from point p to the segment [a, b] (floating point).
+double point_segment_distance(Point2 p, Point2 a, Point2 b) {
+  const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+  double t = len2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * ex), p.y - (a.y + t * ey));
+}
+
+/// Distance between two segments that do not cross (floating point): the nearest pair always
+/// has an endpoint of one of them.
+double segment_distance(Point2 p, Point2 q, Point2 a, Point2 b) {
+  return std::min({point_segment_distance(a, p, q), point_segment_distance(b, p, q),
+                   point_segment_distance(p, a, b), point_segment_distance(q, a, b)});
+}
+
+}  // namespace
+
+bool EdgeIndex::segment_has_clearance(Point2 p, Point2 q, NodeId np, NodeId nq, double clearance,
+                                      std::uint32_t skip_edge) const {
+  const Dcel& d = *impl_->dcel;
+  const BBox box(BPoint(std::min(p.x, q.x) - clearance, std::min(p.y, q.y) - clearance),
+                 BPoint(std::max(p.x, q.x) + clearance, std::max(p.y, q.y) + clearance));
+  for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
+    const std::uint32_t e = it->second;
+    if (e == skip_edge) continue;
+    const auto [h, t] = impl_->halves(e);
+    const NodeId a = d.origin(h), b = d.origin(t);
+    if (a == np || b == np || a == nq || b == nq) continue;
+    if (segment_distance(p, q, d.point(a), d.point(b)) < clearance) return false;
+  }
+  return true;
+}
+
 std::optional<RayHit> EdgeIndex::cast_ray(Point2 o, Point2 dir, NodeId origin_node,
                                           double max_t) const {
   const Dcel& d = *impl_->dcel;

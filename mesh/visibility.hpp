@@ -53,6 +53,12 @@ class EdgeIndex {
   /// incident to node np or node nq (pass an invalid id for none) and the edge skip_edge.
   [[nodiscard]] bool segment_clear(Point2 p, Point2 q, NodeId np, NodeId nq,
                                    std::uint32_t skip_edge = kNoTag) const;
+  /// Floating point: every indexed edge not incident to np or nq (and not skip_edge) keeps a
+  /// distance of at least clearance from the segment [p, q]. A chord that passes a node or edge
+  /// closer than that leaves a face too thin to fill (a rounding-level sliver).
+  [[nodiscard]] bool segment_has_clearance(Point2 p, Point2 q, NodeId np, NodeId nq,
+                                           double clearance,
+                                           std::uint32_t skip_edge = kNoTag) const;
   /// First edge (not incident to origin_node) hit by the ray o + t·dir, t > 0, computed in
   /// floating point (a candidate generator; the caller validates exactly). max_t bounds t.
   [[nodiscard]] std::optional<RayHit> cast_ray(Point2 o, Point2 dir, NodeId origin_node,

@@ -45,9 +45,6 @@ const char* kBundled[] = {"square", "lshape",  "floorplan",   "ngon11",         
                           "norway", "britain", "iceland"};
 
 /// The bundled polygons whose rotations the mesher fails on today (RotatedKnownFailures).
-bool known_rotation_failure(const std::string& name) {
-  return name == "comb10" || name == "degenerate" || name == "norway" || name == "randstar200";
-}
 
 geometry::RawPolygon raw(const Rings& rings, const std::string& source) {
   geometry::RawPolygon r;
@@ -343,12 +340,14 @@ TEST(DegenerateCorpus, RingsOfOneHundredThousandVertices) {
   }
 }
 
+/// Every bundled polygon, rotated by two random angles, each also reflected, at three sizes.
+/// Rotated, exact collinear runs and flat vertices (comb10, degenerate, norway, randstar200)
+/// become runs within an ulp of a line: chords must not pass them at rounding distance.
 TEST(DegenerateCorpus, BundledPolygonsRotatedAndReflected) {
   std::mt19937 rng(20261215);
   std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi);
   int meshed = 0;
   for (const char* name : kBundled) {
-    if (known_rotation_failure(name)) continue;  // RotatedKnownFailures below
     const Rings rings = read_rings(std::string(QUADRA_TEST_DATA_DIR) + "/" + name + ".poly.txt");
     for (int k = 0; k < 2; ++k) {
       const double t = angle(rng), c = std::cos(t), s = std::sin(t);
@@ -362,20 +361,7 @@ TEST(DegenerateCorpus, BundledPolygonsRotatedAndReflected) {
       }
     }
   }
-  EXPECT_GE(meshed, 9 * 4 * 3);
-}
-
-/// Known failures (docs/robustness.md, "Known failures"): rotated by a random angle, the exact
-/// collinear runs and near-flat vertices of these four become runs within an ulp or two of a
-/// line, and the mesher throws std::logic_error at some of the angles and sizes: fill_face's
-/// ring fallback ("no strictly interior point found" / "no variant passed the exact convexity
-/// check") or decompose_convex ("no valid chord for a reflex corner"). 15 of their 48 meshes
-/// failed in the first run (seed 20261215).
-TEST(DegenerateCorpus, RotatedKnownFailures) {
-  GTEST_SKIP() << "known failure: comb10, degenerate, norway and randstar200 rotated by random "
-                  "angles throw std::logic_error in fill_face's ring fallback or "
-                  "decompose_convex on boundary runs within an ulp of a line "
-                  "(docs/robustness.md)";
+  EXPECT_GE(meshed, 13 * 4 * 3);
 }
 
 /// CGAL Partition_2's tracker: partitions that fail on collinear runs (issue 2575) or depend on

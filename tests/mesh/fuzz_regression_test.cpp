@@ -87,22 +87,33 @@ TEST(MeshFuzzRegression, CoincidingSubdivisionPointsNameTheEdge) {
   }
 }
 
-// Open finding (tests/fuzz/known_failures/mesh-sliver-ulp-fill, docs/robustness.md "Known
-// failures"): a sliver 2.3e-10 high and 1.2e-6 long (aspect 5e3) with a collinear run, offset
-// by 16384 (doubles 3.6e-12 apart), meshed without smoothing at a = extent / 45. Its boundary
-// sub-nodes round onto the grid, leaving a face of four nodes within one ulp of a line, and
-// fill_face throws std::logic_error "ring fallback: no variant passed the exact convexity
-// check" (quadra would exit 3). The fix belongs in the fill fallback (or in snapping sub-nodes
-// of nearly collinear runs), deeper than this round.
-TEST(MeshFuzzRegression, SliverAtTheCoordinatesPrecision) {
+// Findings tests/fuzz/known_failures/mesh-sliver-ulp-fill{,-2}: thin wedges offset by 16384
+// (doubles 1.8e-12 to 3.6e-12 apart) whose tips, at a = extent / 45 and extent / 10, would
+// hold quads only one or two ulps high. They used to reach fill_face and throw logic_error
+// (exit 3); the size check now refuses them up front, naming the vertex and the figures.
+TEST(MeshFuzzRegression, SliverAtTheCoordinatesPrecisionIsRefused) {
   const double f = std::ldexp(1.0, -32), o = 16384.0;
   const geometry::Polygon p =
       polygon({{o, o}, {-2460 * f + o, -1 * f + o}, {2659 * f + o, o}, {36 * f + o, o}});
-  const double a = 5119 * f / 45;
-  GTEST_SKIP() << "known failure (docs/robustness.md): fill_face's ring fallback finds no convex "
-                  "variant on a face within one ulp of a line (sliver at 16384, a = "
-               << a << ")";
-  EXPECT_EQ(refusal(p, a), "");
+  const std::string m = refusal(p, 5119 * f / 45);
+  EXPECT_EQ(m.rfind("ring 0 (outer) vertex 1 at (16383.999999427237, 16383.999999999767): its "
+                    "corner of 0.0121 degrees is too sharp for the precision of the coordinates "
+                    "at a = 2.65e-08: the quads in it would be 1.54 ulps (1.82e-12) high, below 8",
+                    0),
+            0u)
+      << m;
+  const geometry::Polygon q =
+      polygon({{64 * f + o, o}, {25600 * f + o, -10 * f + o}, {25599 * f + o, 10 * f + o}, {o, o}});
+  const std::string m2 = refusal(q, 25600 * f / 10);
+  EXPECT_NE(m2.find("degrees is too sharp for the precision of the coordinates"), std::string::npos)
+      << m2;
+}
+
+// The same wedge near the origin (doubles 1e-26 apart there) is meshed validly.
+TEST(MeshFuzzRegression, TheSameSliverNearTheOriginIsMeshed) {
+  const double f = std::ldexp(1.0, -32);
+  const geometry::Polygon p = polygon({{0, 0}, {-2460 * f, -1 * f}, {2659 * f, 0}, {36 * f, 0}});
+  EXPECT_EQ(refusal(p, 5119 * f / 45), "");
 }
 
 }  // namespace
