@@ -58,7 +58,9 @@ class ProblemParser {
 
   void allow_keys(const json& obj, const std::string& path,
                   std::initializer_list<const char*> keys) const {
-    for (const auto& [key, value] : obj.items()) {
+    for (const auto& item : obj.items()) {
+      // A named reference, not a structured binding: clang < 16 cannot capture bindings.
+      const std::string& key = item.key();
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
         std::string list;
         for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
@@ -289,6 +291,12 @@ class ProblemParser {
       const auto edges = edges_of(c, path, slots.size(), ring_name);
       const auto id = static_cast<std::uint32_t>(problem.conditions.size());
       for (std::size_t k = 0; k < edges.size(); ++k) {
+        if (slots[edges[k]] == id) {  // listed twice in this condition, not yet in conditions
+          const auto first = std::find(edges.begin(), edges.begin() + k, edges[k]) - edges.begin();
+          fail(index(join(path, "edges"), k),
+               "edge " + std::to_string(edges[k]) + " of " + ring_name + " is listed twice (also " +
+                   index(join(path, "edges"), static_cast<std::size_t>(first)) + ")");
+        }
         if (slots[edges[k]] != kInsulated) {
           fail(index(join(path, "edges"), k), "edge " + std::to_string(edges[k]) + " of " +
                                                   ring_name + " already has a condition (" +

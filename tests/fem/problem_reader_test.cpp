@@ -175,6 +175,19 @@ INSTANTIATE_TEST_SUITE_P(
                    "nope.poly.txt: cannot open"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// Found by fuzz_problem_json (tests/fuzz/, docs/robustness.md); each was a sanitizer report or
+// an escaped exception before its fix.
+INSTANTIATE_TEST_SUITE_P(
+    FuzzFindings, ProblemReaderRejects,
+    ::testing::Values(
+        // Read conditions[id] before the condition was stored (UBSan: null reference).
+        BadProblem{"edge_twice_in_one_condition",
+                   "{" SQUARE
+                   R"(, "boundary": [{"edges": [1, 0, 1], "type": "dirichlet", "T": 0}]})",
+                   "boundary[0].edges[2]: edge 1 of the outer ring is listed twice (also "
+                   "boundary[0].edges[0])"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 #define WITH_ISOTHERMS(iso) "{" SQUARE R"(, "boundary": [)" DIRICHLET R"(], "isotherms": )" iso "}"
 
 INSTANTIATE_TEST_SUITE_P(
