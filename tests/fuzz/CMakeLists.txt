@@ -6,14 +6,7 @@
 # finds in <build>/fuzz/corpus/<name>/; crashes go to <build>/fuzz/artifacts/. See
 # docs/robustness.md for the runs made and what they found.
 set(QUADRA_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzzer runs in fuzz_run")
-set(QUADRA_FUZZERS poly_txt triangle_poly geojson mesh)
-# fem/problem_reader.cpp captures a structured binding in a lambda (C++20), which clang accepts
-# from version 16 on; Debian 12's clang is 14.
-if(CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 16)
-  list(APPEND QUADRA_FUZZERS problem_json)
-else()
-  message(STATUS "fuzz_problem_json left out: fem/problem_reader.cpp needs clang >= 16")
-endif()
+set(QUADRA_FUZZERS poly_txt triangle_poly geojson problem_json mesh)
 add_custom_target(fuzz_run)
 # The readers need only quadra_geometry, so they build (and start fuzzing) first.
 set(QUADRA_FUZZ_LIB_poly_txt quadra_geometry)
@@ -29,6 +22,11 @@ foreach(name ${QUADRA_FUZZERS})
                              QUADRA_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   set(work ${CMAKE_BINARY_DIR}/fuzz)
+  # A dictionary of the format's words, where there is one (tests/fuzz/<name>.dict).
+  set(dict)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict)
+    set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict)
+  endif()
   add_custom_target(fuzz_run_${name}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/corpus/${name} ${work}/artifacts
     COMMAND ${CMAKE_COMMAND} -E env
@@ -36,7 +34,7 @@ foreach(name ${QUADRA_FUZZERS})
             $<TARGET_FILE:fuzz_${name}> ${work}/corpus/${name}
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
             -max_total_time=${QUADRA_FUZZ_SECONDS} -timeout=30 -rss_limit_mb=2048
-            -print_final_stats=1 -artifact_prefix=${work}/artifacts/${name}-
+            -print_final_stats=1 -artifact_prefix=${work}/artifacts/${name}- ${dict}
     DEPENDS fuzz_${name}
     USES_TERMINAL
     COMMENT "fuzzing ${name} for ${QUADRA_FUZZ_SECONDS} s")
