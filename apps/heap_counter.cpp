@@ -1,5 +1,7 @@
-// malloc family wrappers counting live heap bytes (glibc's documented malloc replacement: the
-// replacements call glibc's own __libc_* allocator).
+// Counting live heap bytes. Normally the malloc family is wrapped (glibc's documented malloc
+// replacement: the replacements call glibc's own __libc_* allocator). Under AddressSanitizer,
+// which owns malloc, the sanitizer's allocator hooks count instead: a malloc hook with each
+// block's size and a free hook that asks the allocator for the size of the block being freed.
 #include "apps/heap_counter.hpp"
 
 #include <atomic>
@@ -7,17 +9,31 @@
 #include <cstddef>
 
 #if defined(__SANITIZE_ADDRESS__)
-#define QUADRA_HEAP_COUNTER 0
+#define QUADRA_HEAP_ASAN 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-#define QUADRA_HEAP_COUNTER 0
+#define QUADRA_HEAP_ASAN 1
 #endif
 #endif
-#ifndef QUADRA_HEAP_COUNTER
-#define QUADRA_HEAP_COUNTER 1
+#ifndef QUADRA_HEAP_ASAN
+#define QUADRA_HEAP_ASAN 0
 #endif
 
-#if QUADRA_HEAP_COUNTER
+#if QUADRA_HEAP_ASAN
+#if __has_include(<sanitizer/allocator_interface.h>)
+#include <sanitizer/allocator_interface.h>
+#else
+// GCC 12 ships the sanitizer runtime (libasan) with these entry points but not the header.
+extern "C" {
+int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                  std::size_t),
+                                              void (*free_hook)(const volatile void*));
+int __sanitizer_get_ownership(const volatile void* p);
+std::size_t __sanitizer_get_allocated_size(const volatile void* p);
+std::size_t __sanitizer_get_current_allocated_bytes();
+}
+#endif
+#else
 #include <malloc.h>
 
 extern "C" {
@@ -47,14 +63,42 @@ void count_heap(std::ptrdiff_t delta) noexcept {
   }
 }
 
-bool heap_counting() { return QUADRA_HEAP_COUNTER != 0; }
+#if QUADRA_HEAP_ASAN
+namespace {
+
+void asan_malloc_hook(const volatile void* /*p*/, std::size_t n) {
+  count_heap(static_cast<std::ptrdiff_t>(n));
+}
+
+void asan_free_hook(const volatile void* p) {
+  // Called before the block is released, so its size is still known; a block the allocator
+  // does not own is ASan's own report to make, not ours.
+  if (p != nullptr && __sanitizer_get_ownership(p)) {
+    count_heap(-static_cast<std::ptrdiff_t>(__sanitizer_get_allocated_size(p)));
+  }
+}
+
+/// Installed during static initialisation, before main starts a thread (the hooks' contract).
+/// The blocks allocated before are taken from ASan's own total, so later frees of them do not
+/// drive the count below zero.
+const bool g_hooks_installed = [] {
+  count_heap(static_cast<std::ptrdiff_t>(__sanitizer_get_current_allocated_bytes()));
+  return __sanitizer_install_malloc_and_free_hooks(asan_malloc_hook, asan_free_hook) != 0;
+}();
+
+}  // namespace
+
+bool heap_counting() { return g_hooks_installed; }
+#else
+bool heap_counting() { return true; }
+#endif
 std::ptrdiff_t heap_live_bytes() { return g_live.load(std::memory_order_relaxed); }
 void heap_reset_peak() { g_peak.store(g_live.load(std::memory_order_relaxed)); }
 std::ptrdiff_t heap_peak_bytes() { return g_peak.load(std::memory_order_relaxed); }
 
 }  // namespace quadra::apps
 
-#if QUADRA_HEAP_COUNTER
+#if !QUADRA_HEAP_ASAN
 namespace {
 
 std::ptrdiff_t usable(void* p) noexcept {

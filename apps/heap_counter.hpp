@@ -2,8 +2,9 @@
 // Per-run peak heap memory inside one process, for `quadra bench`: malloc, calloc, realloc,
 // free and the aligned allocators are wrapped (apps/heap_counter.cpp) to count live bytes
 // (glibc's malloc_usable_size of each block) and the peak since the last reset. Every C and C++
-// allocation of the process is counted (operator new, CGAL, Gmsh's C code). Not available under
-// AddressSanitizer (which owns malloc): then heap_counting() is false and the figures are 0.
+// allocation of the process is counted (operator new, CGAL, Gmsh's C code). Under
+// AddressSanitizer, which owns malloc, ASan's allocator hooks count the same blocks instead
+// (requested sizes rather than usable sizes, so the figures are slightly smaller).
 #include <cstddef>
 
 namespace quadra::apps {
