@@ -207,9 +207,6 @@ const Refusal* expected_refusal(const std::string& input) {
 
 /// Validates and meshes one input at every size; every outcome must be a valid mesh or the
 /// expected refusal. Returns the number of meshes made.
-/// False while a known failure runs: its outcome is printed, not asserted.
-bool g_assert_meshed = true;
-
 int run_input(const std::string& name, const geometry::RawPolygon& rp, Point2 shift = {0, 0},
               const std::vector<double>& only_sizes = {}) {
   const Refusal* refusal = expected_refusal(name);
@@ -236,7 +233,7 @@ int run_input(const std::string& name, const geometry::RawPolygon& rp, Point2 sh
     if (refusal) {
       EXPECT_EQ(o.kind, Outcome::refused) << label << ": " << o.text;
       EXPECT_NE(o.text.find(refusal->message), std::string::npos) << label << ": " << o.text;
-    } else if (g_assert_meshed) {
+    } else {
       EXPECT_EQ(o.kind, Outcome::meshed) << label << ": " << o.text;
     }
     std::printf("[corpus] %-44s %-10s %7zu quads%s%s\n", label,
@@ -320,14 +317,9 @@ TEST(DegenerateCorpus, RingsOfOneHundredThousandVertices) {
     star[0].push_back({s * std::cos(t), s * std::sin(t)});
   }
   EXPECT_EQ(run_input("circle" + std::to_string(kBigRing), raw(circle, "<circle>"), {}, {0.01}), 1);
-  // The random star of 1e5 vertices at a = 0.01 hits the open fill_face bug on faces whose
-  // nodes lie almost on a line ("reflex node, face not star-shaped"; docs/robustness.md, known
-  // failures): recorded, not asserted, until the mesher is fixed.
-  g_assert_meshed = false;
-  const int star_meshed =
-      run_input("star" + std::to_string(kBigRing), raw(star, "<star>"), {}, {0.01});
-  g_assert_meshed = true;
-  if (star_meshed != 1) std::printf("[corpus] KNOWN FAILURE: star%d at a = 0.01\n", kBigRing);
+  // The random star (edges of 6e-5, 1/160 of a): its chords' sub-nodes used to line up within
+  // an ulp of other chords and leave unfillable slivers; chords are now well-conditioned.
+  EXPECT_EQ(run_input("star" + std::to_string(kBigRing), raw(star, "<star>"), {}, {0.01}), 1);
   MeshOptions opt;
   opt.size = 0.001;
   opt.time_limit = 2.0;
