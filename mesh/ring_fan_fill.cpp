@@ -83,6 +83,26 @@ FillPlan assemble(const std::vector<Point2>& ring, const FillPlan& inner) {
   return plan;
 }
 
+/// Turn (radians) of the ring at node i: the angle between the incoming and outgoing edges.
+double turn_at(const std::vector<Point2>& ring, std::size_t i) {
+  const std::size_t n = ring.size();
+  const Point2 &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
+  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+  return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+}
+
+/// Turns below this are flat nodes (sub-nodes of a side), not corners.
+constexpr double kCornerTurn = 10.0 * 3.14159265358979 / 180.0;
+/// Share of the gap to its node by which a flat node's inner copy is pushed out (ring_fan_plan).
+constexpr double kFlatPush = 0.4;
+
+/// Nodes whose turn is below kCornerTurn.
+std::vector<bool> flat_nodes(const std::vector<Point2>& ring) {
+  std::vector<bool> flat(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) flat[i] = turn_at(ring, i) < kCornerTurn;
+  return flat;
+}
+
 /// Mean of the nodes turning by more than 10° (clearly corners, not rounded flat nodes).
 std::optional<Point2> sharp_corner_mean(const std::vector<Point2>& ring) {
   const std::size_t n = ring.size();
@@ -153,6 +173,13 @@ FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
         inner_ring(ring, *c, [&](std::size_t i) { return rho * dmin / dist(ring[i], *c); }));
   for (double t : {0.5, 0.65})  // scaled copies: better shaped, checked exactly
     variants.push_back(inner_ring(ring, *c, [&](std::size_t) { return t; }));
+  // Scaled copies with the flat nodes pushed out: a copy of a flat node is flat in the copy
+  // (the inner quad would have a 180° corner); nearer its node it is a strict corner. This
+  // fills thin faces where the circles, sized by the nearest node, leave the face.
+  const std::vector<bool> flat = flat_nodes(ring);
+  for (double t : {0.5, 0.65})
+    variants.push_back(inner_ring(
+        ring, *c, [&](std::size_t i) { return flat[i] ? t + kFlatPush * (1.0 - t) : t; }));
   std::optional<FillPlan> best;
   double best_score = -3.0;
   for (const auto& inner : variants) {

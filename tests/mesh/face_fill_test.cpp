@@ -154,6 +154,14 @@ TEST(FaceFill, ThinSlivers) {
   fill(subdivided({{0, 0}, {10000, 0}, {0, 1}}, {10, 1, 1}));
 }
 
+/// Fuzz finding (mesh, 2026-12-15): a thin triangle 59 ulps wide with a flat node on its short
+/// side, near 2^22. The circle variants, sized by the nearest node, leave the face; the scaled
+/// copy keeps the flat node flat. The copy with the flat node pushed out fills it.
+TEST(FaceFill, ThinTriangleWithAFlatNodeAtTheCoordinatesPrecision) {
+  const double x = 4194303.9999975464, u = std::ldexp(1.0, -31);  // the ulp there
+  fill({{x, x}, {x - 29 * u, x}, {x - 59 * u, x}, {x, x - 7275 * u}});
+}
+
 TEST(FaceFill, VeryUnequalSideCounts) {
   fill(subdivided({{0, 0}, {8, 0}, {8, 8}, {0, 8}}, {1, 1, 1, 7}));
   fill(subdivided({{0, 0}, {16, 0}, {16, 16}, {0, 16}}, {1, 1, 1, 15}));

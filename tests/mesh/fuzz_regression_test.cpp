@@ -87,7 +87,7 @@ TEST(MeshFuzzRegression, CoincidingSubdivisionPointsNameTheEdge) {
   }
 }
 
-// Findings tests/fuzz/known_failures/mesh-sliver-ulp-fill{,-2}: thin wedges offset by 16384
+// Findings tests/fuzz/corpus/mesh/finding-sliver-ulp-fill{,-2}: thin wedges offset by 16384
 // (doubles 1.8e-12 to 3.6e-12 apart) whose tips, at a = extent / 45 and extent / 10, would
 // hold quads only one or two ulps high. They used to reach fill_face and throw logic_error
 // (exit 3); the size check now refuses them up front, naming the vertex and the figures.
@@ -107,6 +107,19 @@ TEST(MeshFuzzRegression, SliverAtTheCoordinatesPrecisionIsRefused) {
   const std::string m2 = refusal(q, 25600 * f / 10);
   EXPECT_NE(m2.find("degrees is too sharp for the precision of the coordinates"), std::string::npos)
       << m2;
+}
+
+// Finding of the 2026-12-15 run (tests/fuzz/corpus/mesh/finding-thin-triangle-flat-node): two
+// triangles meeting at a vertex, offset by 2^22 (doubles 4.7e-10 apart), meshed at a = its extent.
+// A thin face 59 ulps wide with a flat node failed fill_face's ring fallback (logic_error); the
+// fallback now also tries a scaled copy with flat nodes pushed out
+// (FaceFill.ThinTriangleWithAFlatNodeAtTheCoordinatesPrecision).
+TEST(MeshFuzzRegression, TwoTrianglesAtAVertexFarFromTheOrigin) {
+  const double f = std::ldexp(1.0, -32), o = 4194304.0;
+  auto at = [&](double x, double y) { return Point2{x * f + o, y * f + o}; };
+  const geometry::Polygon p = polygon({at(-10657, -10538), at(-10538, -2346), at(15318, -10538),
+                                       at(-10538, -10538), at(-10538, -25088)});
+  EXPECT_EQ(refusal(p, (15318.0 + 10657.0) * f), "");
 }
 
 // The same wedge near the origin (doubles 1e-26 apart there) is meshed validly.
