@@ -40,6 +40,9 @@ if(TARGET apps_tests)
   target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/studio_api.cpp
                                     ${PROJECT_SOURCE_DIR}/apps/isolated_call.cpp)
   target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  # The sweep's Pareto front (tests/apps/sweep_pareto_test.cpp) lives in the plot code (cairo).
+  target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/plot_sweep.cpp)
+  target_link_libraries(apps_tests PRIVATE PkgConfig::CAIRO)
 endif()
 
 # The studio end to end in Debian's headless Chromium (playwright-core from tests/web/, installed
