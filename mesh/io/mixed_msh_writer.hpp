@@ -1,10 +1,11 @@
 #pragma once
 // Gmsh MSH 4.1 ASCII output of a MixedMesh (quads and triangles).
 //
-// The layout of write_msh(QuadMesh) (mesh/io/msh_writer.hpp): physical names, one surface and
-// one curve per tagged input edge, one node block; then the elements: the boundary lines
-// (type 1) per curve, the quads (type 3) and the triangles (type 2) on the surface, each block
-// only when not empty. Doubles shortest-round-trip.
+// The layout of write_msh(QuadMesh), written by the same code (write_msh_parts in
+// mesh/io/msh_writer.hpp): physical names, one surface and one curve per tagged input edge, one
+// node block; then the elements: the boundary lines (type 1) per curve, the quads (type 3) and
+// the triangles (type 2) on the surface, each block only when not empty. Doubles
+// shortest-round-trip. A mesh without triangles gives the same bytes as write_msh(QuadMesh).
 #include <filesystem>
 #include <ostream>
 

@@ -5,6 +5,8 @@
 #include <charconv>
 #include <limits>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -35,6 +37,14 @@ struct Box {
   }
 };
 
+// nodes[i], or std::out_of_range as vector::at gives (a boundary segment with a missing node).
+const geometry::Point2& at(std::span<const geometry::Point2> nodes, std::size_t i) {
+  if (i >= nodes.size())
+    throw std::out_of_range("write_msh: a boundary segment refers to node " + std::to_string(i) +
+                            " of " + std::to_string(nodes.size()));
+  return nodes[i];
+}
+
 }  // namespace
 
 std::string msh_edge_name(std::uint32_t ring, std::uint32_t edge) {
@@ -43,11 +53,14 @@ std::string msh_edge_name(std::uint32_t ring, std::uint32_t edge) {
   return prefix + "edge_" + std::to_string(edge);
 }
 
-void write_msh(std::ostream& out, const QuadMesh& mesh) {
+void write_msh_parts(std::ostream& out, std::span<const geometry::Point2> nodes,
+                     std::span<const BoundarySegment> boundary,
+                     std::span<const std::array<std::uint32_t, 4>> quads,
+                     std::span<const std::array<std::uint32_t, 3>> triangles) {
   // Curves: one per (ring, edge) that carries segments.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> curves;
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
-    curves[{mesh.boundary[i].ring, mesh.boundary[i].edge}].push_back(i);
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    curves[{boundary[i].ring, boundary[i].edge}].push_back(i);
 
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
 
@@ -61,15 +74,15 @@ void write_msh(std::ostream& out, const QuadMesh& mesh) {
   out << "$EndPhysicalNames\n";
 
   Box all;
-  for (const auto& p : mesh.nodes) all.add(p);
+  for (const auto& p : nodes) all.add(p);
   out << "$Entities\n0 " << curves.size() << " 1 0\n";
   {
     int tag = 1;
     for (const auto& [key, segs] : curves) {
       Box b;
       for (std::size_t s : segs) {
-        b.add(mesh.nodes.at(mesh.boundary[s].a));
-        b.add(mesh.nodes.at(mesh.boundary[s].b));
+        b.add(at(nodes, boundary[s].a));
+        b.add(at(nodes, boundary[s].b));
       }
       out << tag << " " << b.str() << " 1 " << tag + 1 << " 0\n";
       ++tag;
@@ -80,19 +93,19 @@ void write_msh(std::ostream& out, const QuadMesh& mesh) {
   }
   out << "$EndEntities\n";
 
-  const std::size_t n = mesh.nodes.size();
+  const std::size_t n = nodes.size();
   out << "$Nodes\n";
   if (n == 0) {
     out << "0 0 0 0\n";
   } else {
     out << "1 " << n << " 1 " << n << "\n2 1 0 " << n << "\n";
     for (std::size_t i = 1; i <= n; ++i) out << i << "\n";
-    for (const auto& p : mesh.nodes) out << fmt(p.x) << " " << fmt(p.y) << " 0\n";
+    for (const auto& p : nodes) out << fmt(p.x) << " " << fmt(p.y) << " 0\n";
   }
   out << "$EndNodes\n";
 
-  const std::size_t ne = mesh.boundary.size() + mesh.quads.size();
-  const std::size_t nblocks = curves.size() + (mesh.quads.empty() ? 0 : 1);
+  const std::size_t ne = boundary.size() + quads.size() + triangles.size();
+  const std::size_t nblocks = curves.size() + (quads.empty() ? 0 : 1) + (triangles.empty() ? 0 : 1);
   out << "$Elements\n" << nblocks << " " << ne << " " << (ne ? 1 : 0) << " " << ne << "\n";
   std::size_t etag = 1;
   {
@@ -100,16 +113,25 @@ void write_msh(std::ostream& out, const QuadMesh& mesh) {
     for (const auto& [key, segs] : curves) {
       out << "1 " << tag++ << " 1 " << segs.size() << "\n";
       for (std::size_t s : segs)
-        out << etag++ << " " << mesh.boundary[s].a + 1 << " " << mesh.boundary[s].b + 1 << "\n";
+        out << etag++ << " " << boundary[s].a + 1 << " " << boundary[s].b + 1 << "\n";
     }
   }
-  if (!mesh.quads.empty()) {
-    out << "2 1 3 " << mesh.quads.size() << "\n";
-    for (const auto& q : mesh.quads)
+  if (!quads.empty()) {
+    out << "2 1 3 " << quads.size() << "\n";
+    for (const auto& q : quads)
       out << etag++ << " " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << " " << q[3] + 1
           << "\n";
   }
+  if (!triangles.empty()) {
+    out << "2 1 2 " << triangles.size() << "\n";
+    for (const auto& t : triangles)
+      out << etag++ << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
   out << "$EndElements\n";
+}
+
+void write_msh(std::ostream& out, const QuadMesh& mesh) {
+  write_msh_parts(out, mesh.nodes, mesh.boundary, mesh.quads, {});
 }
 
 void write_msh(const std::filesystem::path& path, const QuadMesh& mesh) {

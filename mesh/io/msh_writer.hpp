@@ -9,9 +9,11 @@
 // as tag i + 1, z = 0; $Elements: one block of 2-node lines (type 1) per curve, then the quads
 // (type 3) on the surface. Element tags run 1..E. Doubles are written shortest-round-trip
 // (std::to_chars), so reading the file back gives the same doubles bit for bit.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <ostream>
+#include <span>
 #include <string>
 
 #include "mesh/quad_mesh.hpp"
@@ -24,6 +26,14 @@ inline constexpr std::uint32_t kUntaggedEdge = 0xffffffffu;
 /// The physical-group name of input edge `edge` of ring `ring` (0 outer, h + 1 hole h), e.g.
 /// "edge_3", "hole0_edge_2", "untagged".
 [[nodiscard]] std::string msh_edge_name(std::uint32_t ring, std::uint32_t edge);
+
+/// Writes a mesh given as parts as MSH 4.1 ASCII to out: the layout of the file comment, with
+/// the triangles (type 2) as one more surface block after the quads, each element block only
+/// when not empty. The one writer behind write_msh(QuadMesh) and write_msh(MixedMesh).
+void write_msh_parts(std::ostream& out, std::span<const geometry::Point2> nodes,
+                     std::span<const BoundarySegment> boundary,
+                     std::span<const std::array<std::uint32_t, 4>> quads,
+                     std::span<const std::array<std::uint32_t, 3>> triangles);
 
 /// Writes mesh as MSH 4.1 ASCII to out (see the file comment for the layout).
 void write_msh(std::ostream& out, const QuadMesh& mesh);

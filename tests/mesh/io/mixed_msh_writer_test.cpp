@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "geometry/input_error.hpp"
+#include "mesh/io/msh_writer.hpp"
 #include "mesh/meshcheck_support.hpp"
 
 namespace quadra::mesh {
@@ -54,6 +56,25 @@ TEST(MixedMshWriter, LayoutHasOneBlockPerCurveThenQuadsThenTriangles) {
   ASSERT_NE(tris, std::string::npos);
   EXPECT_LT(quads, tris);
   EXPECT_NE(s.find("\n9 2 4 5\n"), std::string::npos) << "last triangle, 1-based nodes";
+}
+
+TEST(MixedMshWriter, QuadOnlyMeshGivesTheBytesOfTheQuadWriter) {
+  // A 3 × 2 grid with a hole-tagged and an untagged segment among its boundary segments.
+  QuadMesh q;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 4; ++i) q.nodes.push_back({0.1 * i, 1.0 / 3.0 * j});
+  for (std::uint32_t j = 0; j < 2; ++j)
+    for (std::uint32_t i = 0; i < 3; ++i)
+      q.quads.push_back({4 * j + i, 4 * j + i + 1, 4 * j + i + 5, 4 * j + i + 4});
+  q.boundary = {
+      {0, 1, 0, 0},   {1, 2, 0, 0},  {2, 3, 0, 1}, {3, 7, 1, 2}, {7, 11, 0, kUntaggedEdge},
+      {11, 10, 0, 3}, {10, 9, 0, 3}, {9, 8, 0, 3}, {8, 4, 0, 4}, {4, 0, 0, 4}};
+  for (const QuadMesh& mesh : {q, QuadMesh{}}) {
+    std::ostringstream quad_writer, mixed_writer;
+    write_msh(quad_writer, mesh);
+    write_msh(mixed_writer, MixedMesh{mesh.nodes, mesh.quads, {}, mesh.boundary});
+    EXPECT_EQ(quad_writer.str(), mixed_writer.str());
+  }
 }
 
 TEST(MixedMshWriter, UnwritablePathIsAnInputErrorAndWritesNothing) {
