@@ -52,36 +52,11 @@ MixedQualityReport mixed_mesh_quality(const MixedMesh& mesh) {
   }
   r.invalid = r.quads.invalid + r.inverted_triangles;
 
-  // Topology over all elements, as meshcheck: unique edges, boundary = edges used once.
-  std::vector<std::uint64_t> keys;
-  keys.reserve(4 * mesh.quads.size() + 3 * mesh.triangles.size());
-  const auto add = [&](std::uint64_t a, std::uint64_t b) {
-    keys.push_back(std::min(a, b) * n + std::max(a, b));
-  };
-  for (const auto& q : mesh.quads)
-    for (int i = 0; i < 4; ++i) add(q[i], q[(i + 1) % 4]);
-  for (const auto& t : mesh.triangles)
-    for (int i = 0; i < 3; ++i) add(t[i], t[(i + 1) % 3]);
-  std::sort(keys.begin(), keys.end());
-  std::vector<std::uint32_t> valence(n, 0);
-  std::vector<char> used(n, 0), boundary(n, 0);
-  for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    const std::size_t a = keys[i] / n, b = keys[i] % n;
-    ++valence[a];
-    ++valence[b];
-    used[a] = used[b] = 1;
-    if (j - i == 1) boundary[a] = boundary[b] = 1;
-    i = j;
-  }
-  for (std::size_t v = 0; v < n; ++v) {
-    if (!used[v] || boundary[v]) continue;
-    ++r.interior_nodes;
-    if (valence[v] != 4) ++r.irregular_nodes;
-  }
-  r.irregular_fraction =
-      r.interior_nodes ? double(r.irregular_nodes) / double(r.interior_nodes) : 0.0;
+  // Topology over all elements, as meshcheck (the code of mesh_quality, triangles included).
+  const NodeTopology topology = node_topology(n, mesh.quads, mesh.triangles);
+  r.interior_nodes = topology.interior_nodes;
+  r.irregular_nodes = topology.irregular_nodes;
+  r.irregular_fraction = topology.irregular_fraction;
   return r;
 }
 

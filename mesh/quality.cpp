@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace quadra::mesh {
 namespace {
@@ -167,6 +169,43 @@ MetricSummary summarize(const std::vector<double>& values, std::vector<double> h
   return s;
 }
 
+NodeTopology node_topology(std::size_t n, std::span<const std::array<std::uint32_t, 4>> quads,
+                           std::span<const std::array<std::uint32_t, 3>> triangles) {
+  // Unique edges (a, b) as keys a·n + b with a < b; boundary = edges used once.
+  std::vector<std::uint64_t> keys;
+  keys.reserve(4 * quads.size() + 3 * triangles.size());
+  const auto add = [&](std::uint64_t a, std::uint64_t b) {
+    keys.push_back(std::min(a, b) * n + std::max(a, b));
+  };
+  for (const auto& q : quads)
+    for (int i = 0; i < 4; ++i) add(q[i], q[(i + 1) % 4]);
+  for (const auto& t : triangles)
+    for (int i = 0; i < 3; ++i) add(t[i], t[(i + 1) % 3]);
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> valence(n, 0);
+  std::vector<char> used(n, 0), boundary(n, 0);
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    const std::size_t a = keys[i] / n, b = keys[i] % n;
+    ++valence[a];
+    ++valence[b];
+    used[a] = used[b] = 1;
+    if (j - i == 1) boundary[a] = boundary[b] = 1;
+    i = j;
+  }
+  NodeTopology t;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!used[v] || boundary[v]) continue;
+    ++t.interior_nodes;
+    ++t.valence_histogram[valence[v]];
+    if (valence[v] != 4) ++t.irregular_nodes;
+  }
+  t.irregular_fraction =
+      t.interior_nodes ? double(t.irregular_nodes) / double(t.interior_nodes) : 0.0;
+  return t;
+}
+
 QualityReport mesh_quality(const QuadMesh& mesh) {
   QualityReport r;
   const std::size_t n = mesh.nodes.size();
@@ -217,34 +256,11 @@ QualityReport mesh_quality(const QuadMesh& mesh) {
   }
 
   // Topology, as meshcheck: unique edges, boundary = edges used once, valence = unique edges.
-  std::vector<std::uint64_t> keys;
-  keys.reserve(4 * mesh.quads.size());
-  for (const auto& quad : mesh.quads)
-    for (int i = 0; i < 4; ++i) {
-      const std::uint64_t a = quad[i], b = quad[(i + 1) % 4];
-      keys.push_back(std::min(a, b) * n + std::max(a, b));
-    }
-  std::sort(keys.begin(), keys.end());
-  std::vector<std::uint32_t> valence(n, 0);
-  std::vector<char> used(n, 0), boundary(n, 0);
-  for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    const std::size_t a = keys[i] / n, b = keys[i] % n;
-    ++valence[a];
-    ++valence[b];
-    used[a] = used[b] = 1;
-    if (j - i == 1) boundary[a] = boundary[b] = 1;
-    i = j;
-  }
-  for (std::size_t v = 0; v < n; ++v) {
-    if (!used[v] || boundary[v]) continue;
-    ++r.interior_nodes;
-    ++r.valence_histogram[valence[v]];
-    if (valence[v] != 4) ++r.irregular_nodes;
-  }
-  r.irregular_fraction =
-      r.interior_nodes ? double(r.irregular_nodes) / double(r.interior_nodes) : 0.0;
+  NodeTopology topology = node_topology(n, mesh.quads, {});
+  r.interior_nodes = topology.interior_nodes;
+  r.irregular_nodes = topology.irregular_nodes;
+  r.irregular_fraction = topology.irregular_fraction;
+  r.valence_histogram = std::move(topology.valence_histogram);
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,22 @@ struct QualityReport {
   double irregular_fraction = 0.0;  ///< irregular_nodes / interior_nodes (0 without interior)
   std::map<std::uint32_t, std::size_t> valence_histogram;  ///< valence -> interior node count
 };
+
+/// Interior-node topology of a mesh's elements, as meshcheck defines it: the edges are the
+/// distinct element edges, a boundary edge is used by exactly one element, an interior node is
+/// used by an element and on no boundary edge, its valence is its number of distinct edges.
+struct NodeTopology {
+  std::size_t interior_nodes = 0;   ///< interior nodes
+  std::size_t irregular_nodes = 0;  ///< interior nodes whose valence != 4
+  double irregular_fraction = 0.0;  ///< irregular_nodes / interior_nodes (0 without interior)
+  std::map<std::uint32_t, std::size_t> valence_histogram;  ///< valence -> interior node count
+};
+
+/// Topology of quads and triangles over nodes 0 … nodes - 1 (the one code behind
+/// mesh_quality and mixed_mesh_quality). Input: node indices < nodes (not checked).
+[[nodiscard]] NodeTopology node_topology(std::size_t nodes,
+                                         std::span<const std::array<std::uint32_t, 4>> quads,
+                                         std::span<const std::array<std::uint32_t, 3>> triangles);
 
 /// Quality report of a mesh. Input: mesh (N nodes, M quads, node indices < N). Output: the
 /// summaries of QualityReport. Throws std::out_of_range if a quad refers to a missing node.

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 namespace quadra::mesh {
 namespace {
@@ -41,6 +43,24 @@ TEST(MixedQuality, TrianglesCountInTheValenceAndHaveTheirOwnAngle) {
   EXPECT_EQ(r.irregular_nodes, 1u);  // valence 5
   EXPECT_DOUBLE_EQ(r.irregular_fraction, 1.0);
   EXPECT_EQ(r.invalid, 0u);
+}
+
+TEST(MixedQuality, TopologyIsNodeTopologyOverQuadsAndTriangles) {
+  MixedMesh m = grid2();
+  m.quads.pop_back();
+  m.triangles = {{4, 5, 8}, {4, 8, 7}};
+  const MixedQualityReport r = mixed_mesh_quality(m);
+  const NodeTopology t = node_topology(m.nodes.size(), m.quads, m.triangles);
+  EXPECT_EQ(r.interior_nodes, t.interior_nodes);
+  EXPECT_EQ(r.irregular_nodes, t.irregular_nodes);
+  EXPECT_EQ(r.irregular_fraction, t.irregular_fraction);
+  EXPECT_EQ(t.valence_histogram, (std::map<std::uint32_t, std::size_t>{{5, 1}}));
+  // Quads alone: the topology of mesh_quality.
+  const QualityReport q = mesh_quality(QuadMesh{grid2().nodes, grid2().quads, {}});
+  const NodeTopology tq = node_topology(9, grid2().quads, {});
+  EXPECT_EQ(q.interior_nodes, tq.interior_nodes);
+  EXPECT_EQ(q.valence_histogram, tq.valence_histogram);
+  EXPECT_EQ(tq.valence_histogram, (std::map<std::uint32_t, std::size_t>{{4, 1}}));
 }
 
 TEST(MixedQuality, InvertedTrianglesAndNonConvexQuadsAreInvalid) {
