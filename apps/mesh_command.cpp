@@ -45,6 +45,8 @@ struct MeshArgs {
   std::uint64_t max_memory_mb = 0;  ///< --max-memory MB (0: the available memory)
   std::string method = "direct";    ///< direct | tri-merge | cgal-triangles
   bool matching = false;            ///< tri-merge: maximum-weight matching instead of greedy
+  /// tri-merge: a merged quad's scaled Jacobian must exceed this (--merge-min-sj)
+  double merge_min_sj = mesh::kDefaultMergeMinScaledJacobian;
 };
 
 /// Parses "c1,c2,c3,c4" into cost weights; each a finite number >= 0.
@@ -141,13 +143,16 @@ int run_baseline(const MeshArgs& args, const geometry::Polygon& polygon) {
   const std::size_t cgal_triangles = m.triangles.size();
   if (args.method == "tri-merge")
     m = mesh::merge_triangles(
-        m, args.matching ? mesh::MergeMethod::matching : mesh::MergeMethod::greedy);
+        m, args.matching ? mesh::MergeMethod::matching : mesh::MergeMethod::greedy,
+        args.merge_min_sj);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   mesh::write_msh(std::filesystem::path(args.output), m);
   if (!args.stats.empty())
     mesh::io::write_file_atomically(args.stats, [&](std::ostream& out) {
-      out << mixed_stats_json(m, cgal_triangles, seconds).dump(2) << "\n";
+      nlohmann::json j = mixed_stats_json(m, cgal_triangles, seconds);
+      if (args.method == "tri-merge") j["merge_min_sj"] = args.merge_min_sj;
+      out << j.dump(2) << "\n";
     });
   std::cout << args.output << ": " << m.quads.size() << " quads, " << m.triangles.size()
             << " triangles left";
@@ -214,9 +219,14 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"direct", "tri-merge", "cgal-triangles"}));
   cmd->add_flag("--matching", args->matching,
                 "tri-merge: merge by maximum-weight matching (Boost.Graph) instead of greedily");
+  cmd->add_option("--merge-min-sj", args->merge_min_sj,
+                  "tri-merge: merge two triangles only into a strictly convex quad whose scaled "
+                  "Jacobian exceeds this, in [0, 1] (default 0.2)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->callback([args, cmd, &action] {
-    if (args->matching && args->method != "tri-merge")
-      throw CLI::ValidationError("--matching", "applies to --method tri-merge only");
+    for (const char* tri_merge_only : {"--matching", "--merge-min-sj"})
+      if (cmd->count(tri_merge_only) > 0 && args->method != "tri-merge")
+        throw CLI::ValidationError(tri_merge_only, "applies to --method tri-merge only");
     if (args->method != "direct")
       for (const char* direct_only :
            {"--weights", "--no-smooth", "--smooth-iterations", "--color-quality"})

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "geometry/predicates.hpp"
@@ -23,8 +25,8 @@ struct Candidate {
   double cost = 0.0;
 };
 
-/// Every pair of adjacent triangles whose union is a strictly convex quad.
-std::vector<Candidate> candidates(const MixedMesh& mesh) {
+/// Every pair of adjacent triangles whose union is a mergeable quad (mergeable_quad).
+std::vector<Candidate> candidates(const MixedMesh& mesh, double min_scaled_jacobian) {
   // (edge key, triangle, local edge) sorted by key: interior edges appear twice.
   struct Half {
     std::uint64_t key;
@@ -57,10 +59,7 @@ std::vector<Candidate> candidates(const MixedMesh& mesh) {
     const std::array<std::uint32_t, 4> quad{u, q, v, p};
     std::array<geometry::Point2, 4> c;
     for (int k = 0; k < 4; ++k) c[k] = mesh.nodes[quad[k]];
-    bool convex = true;
-    for (int k = 0; k < 4 && convex; ++k)
-      convex = geometry::orientation(c[k], c[(k + 1) % 4], c[(k + 2) % 4]) > 0;
-    if (!convex) continue;
+    if (!mergeable_quad(c, min_scaled_jacobian)) continue;
     out.push_back({h1.tri, h2.tri, quad, merge_cost(c)});
     ++i;
   }
@@ -116,8 +115,17 @@ double merge_cost(const std::array<geometry::Point2, 4>& q) {
   return 90.0 * (1.0 - quad_quality(q).eta);
 }
 
-MixedMesh merge_triangles(const MixedMesh& mesh, MergeMethod method) {
-  const std::vector<Candidate> cands = candidates(mesh);
+bool mergeable_quad(const std::array<geometry::Point2, 4>& q, double min_scaled_jacobian) {
+  for (int k = 0; k < 4; ++k)
+    if (geometry::orientation(q[k], q[(k + 1) % 4], q[(k + 2) % 4]) <= 0) return false;
+  return quad_quality(q).scaled_jacobian > min_scaled_jacobian;
+}
+
+MixedMesh merge_triangles(const MixedMesh& mesh, MergeMethod method, double min_scaled_jacobian) {
+  if (!(min_scaled_jacobian >= 0.0 && min_scaled_jacobian <= 1.0))
+    throw std::invalid_argument("merge_triangles: min scaled Jacobian " +
+                                std::to_string(min_scaled_jacobian) + " is not in [0, 1]");
+  const std::vector<Candidate> cands = candidates(mesh, min_scaled_jacobian);
   const std::size_t ntri = mesh.triangles.size();
   const std::vector<std::size_t> chosen =
       method == MergeMethod::greedy ? choose_greedy(cands, ntri) : choose_matching(cands, ntri);
@@ -136,8 +144,8 @@ MixedMesh merge_triangles(const MixedMesh& mesh, MergeMethod method) {
 }
 
 MixedMesh tri_merge_mesh(const geometry::Polygon& polygon, const TriangleMeshOptions& options,
-                         MergeMethod method) {
-  return merge_triangles(triangulate_polygon(polygon, options), method);
+                         MergeMethod method, double min_scaled_jacobian) {
+  return merge_triangles(triangulate_polygon(polygon, options), method, min_scaled_jacobian);
 }
 
 }  // namespace quadra::mesh
