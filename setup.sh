@@ -79,7 +79,7 @@ run_tests() {
 # UBSan does not recover, LSan reports leaks; tests/lsan.supp lists the known leaks of others).
 # -O1 -g1: ASan's recommended level, line tables for the reports, and a lighter build than
 # -O2 -g. The heavy tests shrink under QUADRA_SANITIZED_TESTS (tests/CMakeLists.txt). The
-# browser end-to-end test is left out here: it tests the page, not our memory, and runs above.
+# browser end-to-end test runs here too: it drives the sanitized `quadra serve`.
 run_sanitized_tests() {
   BUILD_DIR=${QUADRA_ASAN_BUILD_DIR:-build-asan}
   build -DQUADRA_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -89,12 +89,11 @@ run_sanitized_tests() {
     run_tests -E "$SANITIZE_EXCLUDE"
 }
 
-# Left out of the sanitizer run (they run in the normal suite), each for a reason in
-# docs/robustness.md ("Known failures"): the browser test; a UBSan report inside Boost.Graph
-# reached from mesh/tri_merge.cpp (an empty matching graph); quadra bench's peak heap, which its
-# malloc hooks cannot see under ASan's allocator; quadra sweep's 1- vs 2-thread comparison, whose
-# column 16 differs under ASan. Remove each here when its owner has fixed it.
-SANITIZE_EXCLUDE='^(studio_e2e|MergeTriangles\.ConvexPairBecomesAQuadAndADartDoesNot|BenchCommand\.RowsForEveryMethodAgreeWithMeshcheck|SweepCommand\.TwoByTwoWeightsGiveFourRowsPerPolygonInAFixedOrder)$'
+# Tests left out of the sanitizer run (a ctest -E regex; they still run in the normal suite),
+# each with its reason in docs/robustness.md. None today: the four once here (the browser test,
+# tri_merge's UBSan in Boost.Graph, bench's heap counter under ASan, sweep's thread comparison)
+# are fixed and run sanitized ("Formerly excluded" there). An empty regex excludes nothing.
+SANITIZE_EXCLUDE=''
 
 case "${1:-}" in
   demo) install_packages; build; run_demo ;;
