@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "geometry/input_error.hpp"
 #include "geometry/validate.hpp"
@@ -44,6 +45,14 @@ void timed(StageTimes* times, const StageCallback& on_stage, const char* name, F
   check_deadline(name);
   const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
   if (times) times->stages.emplace_back(name, dt.count());
+}
+
+/// timed, then shows the DCEL the stage left to observer (outside the stage's time).
+template <class Fn>
+void stage(StageTimes* times, const StageCallback& on_stage, const StageObserver& observer,
+           const Dcel& dcel, const char* name, Fn&& fn) {
+  timed(times, on_stage, name, std::forward<Fn>(fn));
+  if (observer) observer(name, dcel);
 }
 
 /// Smallest size a, in ulps of the largest coordinate, that check_size accepts.
@@ -211,34 +220,37 @@ void check_time_limit(const MeshOptions& options) {
 
 /// The pipeline up to the finished DCEL, under the caller's deadline.
 Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, StageTimes* times,
-                const StageCallback& on_stage) {
+                const StageCallback& on_stage, const StageObserver& observer) {
   check_size(polygon, options);
   Dcel dcel;
-  timed(times, on_stage, "subdivide_boundary",
+  stage(times, on_stage, observer, dcel, "subdivide_boundary",
         [&] { dcel = make_boundary_dcel(polygon, plan_boundary(polygon, options.size)); });
-  timed(times, on_stage, "decompose_convex", [&] { decompose_convex(dcel, options); });
-  timed(times, on_stage, "split_faces", [&] { split_faces(dcel, options); });
-  timed(times, on_stage, "fill_faces", [&] { fill_all_faces(dcel, options.size); });
+  stage(times, on_stage, observer, dcel, "decompose_convex",
+        [&] { decompose_convex(dcel, options); });
+  stage(times, on_stage, observer, dcel, "split_faces", [&] { split_faces(dcel, options); });
+  stage(times, on_stage, observer, dcel, "fill_faces", [&] { fill_all_faces(dcel, options.size); });
   if (options.smooth)
-    timed(times, on_stage, "smooth", [&] { smooth(dcel, options.smoothing_iterations); });
+    stage(times, on_stage, observer, dcel, "smooth",
+          [&] { smooth(dcel, options.smoothing_iterations); });
   return dcel;
 }
 
 }  // namespace
 
 Dcel mesh_polygon_dcel(const geometry::Polygon& polygon, const MeshOptions& options,
-                       StageTimes* times, const StageCallback& on_stage) {
+                       StageTimes* times, const StageCallback& on_stage,
+                       const StageObserver& observer) {
   check_time_limit(options);
   const ScopedDeadline deadline(options.time_limit);
-  return build_dcel(polygon, options, times, on_stage);
+  return build_dcel(polygon, options, times, on_stage, observer);
 }
 
 MeshResult mesh_polygon(const geometry::Polygon& polygon, const MeshOptions& options,
-                        const StageCallback& on_stage) {
+                        const StageCallback& on_stage, const StageObserver& observer) {
   check_time_limit(options);
   const ScopedDeadline deadline(options.time_limit);
   MeshResult result;
-  Dcel dcel = build_dcel(polygon, options, &result.times, on_stage);
+  Dcel dcel = build_dcel(polygon, options, &result.times, on_stage, observer);
   timed(&result.times, on_stage, "export", [&] { result.mesh = to_quad_mesh(dcel); });
   return result;
 }

@@ -29,6 +29,12 @@ struct MeshResult {
 /// Called when a stage starts (stage name), e.g. to show progress on a terminal.
 using StageCallback = std::function<void(const std::string&)>;
 
+/// Called after each stage that ran, with its name ("subdivide_boundary", "decompose_convex",
+/// "split_faces", "fill_faces", "smooth"; no "smooth" with options.smooth false) and the DCEL as
+/// that stage left it (removed records still in place), e.g. to draw it. Not timed as part of
+/// the stage; an exception it throws propagates out of the mesher.
+using StageObserver = std::function<void(const char* stage, const Dcel& dcel)>;
+
 /// Expected number of quads for size a: about area / a² (used to refuse oversized requests).
 /// Inputs: validated polygon, a > 0 (polygon units). Output: estimate (may exceed 2^53).
 double estimate_quads(const geometry::Polygon& polygon, double a);
@@ -50,11 +56,13 @@ std::uint64_t available_memory_bytes();
 /// options.max_elements, a memory estimate above options.max_memory or the available memory),
 /// an unusable options.time_limit (NaN, < 0) or when the time limit is exceeded ("time limit of
 /// S s exceeded in stage X"), and std::logic_error if a stage breaks its contract (a bug).
+/// observer, if set, sees the DCEL after each stage (StageObserver); empty costs nothing.
 MeshResult mesh_polygon(const geometry::Polygon& polygon, const MeshOptions& options,
-                        const StageCallback& on_stage = {});
+                        const StageCallback& on_stage = {}, const StageObserver& observer = {});
 
 /// The same pipeline, stopping before export: the finished DCEL (for tests and tools).
 Dcel mesh_polygon_dcel(const geometry::Polygon& polygon, const MeshOptions& options,
-                       StageTimes* times = nullptr, const StageCallback& on_stage = {});
+                       StageTimes* times = nullptr, const StageCallback& on_stage = {},
+                       const StageObserver& observer = {});
 
 }  // namespace quadra::mesh
