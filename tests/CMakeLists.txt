@@ -35,6 +35,11 @@ if(TARGET fem_tests)
   target_link_libraries(fem_tests PRIVATE CGAL::CGAL)
 endif()
 
+# mesh_tests: the DCEL pictures are decoded with cairo (tests/mesh/io/dcel_picture_test.cpp).
+if(TARGET mesh_tests)
+  target_link_libraries(mesh_tests PRIVATE PkgConfig::CAIRO)
+endif()
+
 # apps_tests: Quadra Studio's API is tested in-process (apps/studio_api.cpp, apps/isolated_call.cpp).
 if(TARGET apps_tests)
   target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/studio_api.cpp
