@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "apps/commands.hpp"
@@ -17,6 +18,7 @@
 #include "geometry/validate.hpp"
 #include "mesh/cgal_triangle_mesher.hpp"
 #include "mesh/io/atomic_file.hpp"
+#include "mesh/io/dcel_picture.hpp"
 #include "mesh/io/mixed_msh_writer.hpp"
 #include "mesh/io/msh_writer.hpp"
 #include "mesh/io/svg_writer.hpp"
@@ -47,6 +49,8 @@ struct MeshArgs {
   bool matching = false;            ///< tri-merge: maximum-weight matching instead of greedy
   /// tri-merge: a merged quad's scaled Jacobian must exceed this (--merge-min-sj)
   double merge_min_sj = mesh::kDefaultMergeMinScaledJacobian;
+  std::string stages;                 ///< --stages DIR: a picture of the DCEL after each stage
+  std::string stages_format = "png";  ///< --stages-format png | svg
 };
 
 /// Parses "c1,c2,c3,c4" into cost weights; each a finite number >= 0.
@@ -85,6 +89,35 @@ void write_output(const std::filesystem::path& path, const mesh::QuadMesh& quads
   }
   throw geometry::InputError("-o " + path.string() +
                              ": unknown extension (use .msh, .vtu, .svg, .png or .pdf)");
+}
+
+/// --stages DIR: makes DIR (an InputError naming it if that fails) and returns an observer that
+/// writes DIR/<k>-<stage>.<format> after stage k, each atomically, about 800 px wide, and adds
+/// "<file>: F faces, N nodes" to lines.
+mesh::StageObserver stage_pictures(const MeshArgs& args, std::vector<std::string>& lines) {
+  if (args.stages.empty()) return {};
+  const std::filesystem::path dir(args.stages);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec && !std::filesystem::is_directory(dir, ec))
+    ec = std::make_error_code(std::errc::not_a_directory);
+  if (ec)
+    throw geometry::InputError("--stages " + args.stages +
+                               ": cannot create the directory: " + ec.message());
+  return [dir, format = args.stages_format, &lines, k = 0](const char* stage,
+                                                           const mesh::Dcel& dcel) mutable {
+    const std::string name = std::to_string(++k) + "-" + stage;
+    const std::filesystem::path file = dir / (name + "." + format);
+    mesh::PictureOptions picture;
+    picture.size_px = 760.0;
+    picture.edge_width_px = 0.9;
+    mesh::write_dcel_picture(file, dcel, std::to_string(k) + ". " + stage, picture);
+    const mesh::DcelPictureCounts c = mesh::dcel_picture_counts(dcel);
+    const auto count = [](std::uint32_t n, const char* what) {
+      return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    lines.push_back(file.string() + ": " + count(c.faces, "face") + ", " + count(c.nodes, "node"));
+  };
 }
 
 /// The figures of STATS.json.
@@ -180,7 +213,9 @@ int run_mesh(const MeshArgs& args) {
   const auto progress = [tty](const std::string& stage) {
     if (tty) std::cerr << "\rquadra mesh: " << stage << "...        " << std::flush;
   };
-  const mesh::MeshResult result = mesh::mesh_polygon(report.polygon, options, progress);
+  std::vector<std::string> stage_lines;
+  const mesh::MeshResult result =
+      mesh::mesh_polygon(report.polygon, options, progress, stage_pictures(args, stage_lines));
   if (tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
   write_output(args.output, result.mesh, args.color_quality);
   if (!args.stats.empty())
@@ -188,6 +223,7 @@ int run_mesh(const MeshArgs& args) {
         args.stats, [&](std::ostream& out) { out << stats_json(result).dump(2) << "\n"; });
   std::cout << args.output << ": " << result.mesh.quads.size() << " quads, "
             << result.mesh.nodes.size() << " nodes, " << result.times.total() << " s\n";
+  for (const auto& line : stage_lines) std::cout << line << "\n";
   return 0;
 }
 
@@ -223,13 +259,19 @@ void add_mesh_command(CLI::App& app, Action& action) {
                   "tri-merge: merge two triangles only into a strictly convex quad whose scaled "
                   "Jacobian exceeds this, in [0, 1] (default 0.2)")
       ->check(CLI::Range(0.0, 1.0));
+  auto* stages = cmd->add_option("--stages", args->stages,
+                                 "Write a picture of the mesh after each stage into DIR "
+                                 "(1-subdivide_boundary.png ... 5-smooth.png)");
+  cmd->add_option("--stages-format", args->stages_format, "--stages pictures: png (default) or svg")
+      ->check(CLI::IsMember({"png", "svg"}))
+      ->needs(stages);
   cmd->callback([args, cmd, &action] {
     for (const char* tri_merge_only : {"--matching", "--merge-min-sj"})
       if (cmd->count(tri_merge_only) > 0 && args->method != "tri-merge")
         throw CLI::ValidationError(tri_merge_only, "applies to --method tri-merge only");
     if (args->method != "direct")
       for (const char* direct_only :
-           {"--weights", "--no-smooth", "--smooth-iterations", "--color-quality"})
+           {"--weights", "--no-smooth", "--smooth-iterations", "--color-quality", "--stages"})
         if (cmd->count(direct_only) > 0)
           throw CLI::ValidationError(direct_only, "applies to --method direct only");
     action = [args] { return run_mesh(*args); };
