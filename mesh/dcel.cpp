@@ -151,6 +151,41 @@ Dcel Dcel::from_rings(const std::vector<std::vector<Point2>>& rings,
 
 NodeId Dcel::add_node(Point2 p) { return new_node(p); }
 
+namespace {
+
+/// Reserves room for extra more elements, geometrically (at least doubling) when a reallocation
+/// is needed anyway, so that repeated calls stay amortized O(1) per element. True if it grew.
+template <class T>
+bool reserve_extra(std::vector<T>& v, std::size_t extra) {
+  const std::size_t need = v.size() + extra;
+  if (need <= v.capacity()) return false;
+  v.reserve(std::max(need, std::min(2 * v.capacity(), v.max_size())));
+  return true;
+}
+
+}  // namespace
+
+void Dcel::reserve_more(std::size_t extra_nodes, std::size_t extra_halfedges,
+                        std::size_t extra_faces) {
+  const bool grew[3] = {reserve_extra(nodes_, extra_nodes),
+                        reserve_extra(halfedges_, extra_halfedges),
+                        reserve_extra(faces_, extra_faces)};
+  reserve_extra(tags_, extra_halfedges);
+  if (!attributes_) return;
+  // AttributeBase has no reserve: growing an array to the needed size and back sets its
+  // capacity (a shrinking resize keeps it), at the price of writing the init value once into
+  // memory that the records added next write anyway. Only where the records had to grow too.
+  const std::size_t size[3] = {nodes_.size(), halfedges_.size(), faces_.size()};
+  const std::size_t extra[3] = {extra_nodes, extra_halfedges, extra_faces};
+  for (int k = 0; k < 3; ++k) {
+    if (!grew[k]) continue;
+    for (auto& [name, a] : attributes_->kinds[k]) {
+      a->resize(size[k] + extra[k]);
+      a->resize(size[k]);
+    }
+  }
+}
+
 std::vector<HalfedgeId> Dcel::outgoing(NodeId n) const {
   std::vector<HalfedgeId> out;
   for_each_outgoing(n, [&](HalfedgeId h) { out.push_back(h); });

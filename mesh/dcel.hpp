@@ -91,6 +91,11 @@ class Dcel {
                          const std::vector<std::vector<std::uint32_t>>& tags = {});
   /// Adds an isolated node (used by mesh builders); O(1).
   NodeId add_node(Point2 p);
+  /// Makes room for `extra_*` more records of each kind (and their tags and attributes), so a
+  /// builder that knows how many it will add (a structured grid of a million quads) grows the
+  /// arrays once, to the size needed, instead of by doubling: no copies, no over-allocation
+  /// (peak memory). No effect where the capacity already suffices; ids and contents unchanged.
+  void reserve_more(std::size_t extra_nodes, std::size_t extra_halfedges, std::size_t extra_faces);
   /// Adds a bounded face whose boundary runs counter-clockwise through the given existing nodes,
   /// reusing existing twin half-edges where an edge between two consecutive nodes already
   /// exists (so a conforming mesh can be built element by element); O(ring size) amortized.

@@ -74,9 +74,14 @@ FillPlan structured_plan(const std::vector<Point2>& ring, const std::array<std::
   FillPlan plan;
   plan.points = ring;
   plan.num_boundary = std::uint32_t(nr);
-  std::vector<std::vector<std::uint32_t>> id(n + 1, std::vector<std::uint32_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) id[i][0] = ib[i], id[i][m] = it[i];
-  for (std::size_t j = 0; j <= m; ++j) id[0][j] = il[j], id[n][j] = ir[j];
+  // Sized once: at 1e6 quads, growth by doubling would leave up to twice the memory behind.
+  plan.points.reserve(nr + (n - 1) * (m - 1));
+  plan.quads.reserve(n * m);
+  // Grid node (i, j) as a plan point index, in one flat array (row j = m + 1 entries apart).
+  std::vector<std::uint32_t> ids((n + 1) * (m + 1));
+  auto id = [&](std::size_t i, std::size_t j) -> std::uint32_t& { return ids[i * (m + 1) + j]; };
+  for (std::size_t i = 0; i <= n; ++i) id(i, 0) = ib[i], id(i, m) = it[i];
+  for (std::size_t j = 0; j <= m; ++j) id(0, j) = il[j], id(n, j) = ir[j];
   const Point2 &p00 = bottom.front(), &p10 = bottom.back(), &p11 = top.back(), &p01 = top.front();
   for (std::size_t i = 1; i < n; ++i)
     for (std::size_t j = 1; j < m; ++j) {
@@ -91,12 +96,12 @@ FillPlan structured_plan(const std::vector<Point2>& ring, const std::array<std::
       };
       const Point2 p{coons([](const Point2& q) { return q.x; }),
                      coons([](const Point2& q) { return q.y; })};
-      id[i][j] = std::uint32_t(plan.points.size());
+      id(i, j) = std::uint32_t(plan.points.size());
       plan.points.push_back(p);
     }
   for (std::size_t j = 0; j < m; ++j)
     for (std::size_t i = 0; i < n; ++i)
-      plan.quads.push_back({id[i][j], id[i + 1][j], id[i + 1][j + 1], id[i][j + 1]});
+      plan.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
   return plan;
 }
 

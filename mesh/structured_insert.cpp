@@ -36,37 +36,36 @@ void insert_structured_plan(Dcel& dcel, FaceId f, const FillPlan& plan, std::siz
                             std::size_t m) {
   const std::vector<HalfedgeId> hes = dcel.face_halfedges(f);  // hes[k] leaves plan point k
   const GridIds id(plan, n, m);
-  // Half-edges leaving grid node i of the current row bottom, going right (+i).
-  std::vector<HalfedgeId> bottom(n);
-  for (std::size_t i = 0; i < n; ++i) bottom[i] = hes[id(i, 0)];
-  struct Strip {
-    FaceId face;
-    std::vector<HalfedgeId> bottom;  // leaving node i going right, i = 0..n-1
-    std::vector<HalfedgeId> row;     // the chord above, leaving node i going right (empty: top)
-  };
-  std::vector<Strip> strips;
+  // Exactly what the grid adds: (n-1)(m-1) nodes, n(m-1) + m(n-1) edges, nm - 1 faces.
+  dcel.reserve_more((n - 1) * (m - 1), 2 * (n * (m - 1) + m * (n - 1)), n * m - 1);
+  // right[j * n + i]: the half-edge leaving grid node (i, j) going right (+i), rows j < m; row
+  // j is the bottom of strip j and, twinned, the top of strip j - 1. One flat array (peak
+  // memory of a 1e6-quad grid), filled as the chords go in.
+  std::vector<HalfedgeId> right(n * m);
+  for (std::size_t i = 0; i < n; ++i) right[i] = hes[id(i, 0)];
+  std::vector<FaceId> strips(m);
   FaceId rest = f;
   for (std::size_t j = 1; j < m; ++j) {
     // Chord from the left side's node (0, j) to the right side's node (n, j): the strip below
     // becomes the new face, the rest of the face keeps f's id.
     const HalfedgeId up_right = hes[id(n, j)], down_left = hes[id(0, j)];
-    const FaceId strip = dcel.split_face(rest, up_right, down_left);
+    strips[j - 1] = dcel.split_face(rest, up_right, down_left);
     HalfedgeId h = dcel.prev(up_right);  // (0, j) -> (n, j), on the rest's side
-    std::vector<HalfedgeId> row(n);
+    HalfedgeId* row = right.data() + j * n;
     for (std::size_t i = 1; i < n; ++i) {
       row[i - 1] = h;
       h = dcel.split_edge(h, plan.points[id(i, j)]);
     }
     row[n - 1] = h;
-    strips.push_back({strip, bottom, row});
-    bottom = row;
   }
-  strips.push_back({rest, bottom, {}});
+  strips[m - 1] = rest;
   // Columns, right to left: each split cuts off one quad as the new face, O(1) relabelling.
-  for (const Strip& s : strips) {
+  for (std::size_t j = 0; j < m; ++j) {
+    const HalfedgeId* bottom = right.data() + j * n;
+    const HalfedgeId* top = j + 1 < m ? right.data() + (j + 1) * n : nullptr;
     for (std::size_t i = n - 1; i >= 1; --i) {
-      const HalfedgeId top_left = s.row.empty() ? hes[id(i, m)] : dcel.twin(s.row[i - 1]);
-      dcel.split_face(s.face, top_left, s.bottom[i]);
+      const HalfedgeId top_left = top ? dcel.twin(top[i - 1]) : hes[id(i, m)];
+      dcel.split_face(strips[j], top_left, bottom[i]);
     }
   }
 }

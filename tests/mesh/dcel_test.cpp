@@ -264,6 +264,36 @@ TEST(DcelAttributes, GrowCopyAndDeepCopy) {
   EXPECT_EQ(d.halfedge_attribute<int>("label")[H(0)], 1000);
 }
 
+TEST(DcelReserve, KeepsContentsAndViewsAndGrowsInPlace) {
+  Dcel d = figure_one();
+  auto hl = d.halfedge_attribute<int>("label", -7);
+  auto nl = d.node_attribute<double>("w", 2.5);
+  for (std::uint32_t i = 0; i < d.halfedge_capacity(); ++i) hl[H(i)] = int(i);
+  const Dcel before = d;
+  const std::uint32_t nodes = d.node_capacity(), hes = d.halfedge_capacity();
+  d.reserve_more(100, 400, 100);
+  // Nothing observable changes: sizes, records, attribute values and sizes.
+  EXPECT_EQ(d.node_capacity(), nodes);
+  EXPECT_EQ(d.halfedge_capacity(), hes);
+  EXPECT_EQ(hl.vector().size(), hes);
+  EXPECT_EQ(nl.vector().size(), nodes);
+  for (std::uint32_t i = 0; i < hes; ++i) {
+    EXPECT_EQ(hl[H(i)], int(i));
+    EXPECT_EQ(d.next(H(i)), before.next(H(i)));
+  }
+  EXPECT_EQ(d.check_invariants(), "");
+  // The arrays grow without moving: the attribute's storage stays where it is.
+  const int* storage = hl.vector().data();
+  HalfedgeId h = H(0);
+  for (int k = 0; k < 100; ++k) h = d.split_edge(h, {0.001 * (k + 1), 0.0});
+  EXPECT_EQ(hl.vector().data(), storage);
+  EXPECT_EQ(hl[h], 0);  // copied from the split half-edge
+  EXPECT_EQ(nl[d.origin(h)], 2.5);
+  EXPECT_EQ(d.check_invariants(), "");
+  d.reserve_more(0, 0, 0);  // no-op
+  EXPECT_EQ(d.check_invariants(), "");
+}
+
 // A nx x ny grid of unit quads built by add_face in the given cell order.
 Dcel grid_by_add_face(int nx, int ny, const std::vector<int>& order) {
   Dcel d;
