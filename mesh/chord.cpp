@@ -63,15 +63,14 @@ std::uint32_t cycle_distance(const Dcel& dcel, HalfedgeId ei, HalfedgeId ej) {
   return n;
 }
 
-bool cuts_needle(Point2 at, Point2 e, Point2 q) {
+bool passes_near(Point2 at, Point2 e, Point2 q, double clearance) {
   const double ux = e.x - at.x, uy = e.y - at.y, dx = q.x - at.x, dy = q.y - at.y;
-  return ux * dx + uy * dy > 0.0 &&
-         std::abs(ux * dy - uy * dx) < kMinSplitSine * std::hypot(ux, uy) * std::hypot(dx, dy);
+  return ux * dx + uy * dy > 0.0 && std::abs(ux * dy - uy * dx) < clearance * std::hypot(dx, dy);
 }
 
 double chord_clearance(double a, double magnitude) {
   const double m = std::abs(magnitude);
-  return std::max(1e-6 * a, 64.0 * (std::nextafter(m, INFINITY) - m));
+  return std::max(1e-9 * a, 256.0 * (std::nextafter(m, INFINITY) - m));
 }
 
 }  // namespace quadra::mesh

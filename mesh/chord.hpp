@@ -57,16 +57,17 @@ FaceId add_chord_through(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej,
 
 /// Conditioning of chords (floating point, a preference; validity stays exact). A collinear run
 /// of the input, rounded off its line, lets an exactly valid chord pass a node at 1e-17 and
-/// leave a sliver no double fits in. A well-conditioned chord cuts off no angle with a sine
-/// below kMinSplitSine and keeps chord_clearance from the nodes it does not end at.
-inline constexpr double kMinSplitSine = 1e-6;
+/// leave a sliver no double fits in. A well-conditioned chord keeps chord_clearance from every
+/// node and edge it does not end on, the neighbours of its ends included. The clearance is in
+/// ulps (plus a tiny share of a), not an angle: a needle of the input is thin but meshable,
+/// and every chord across it is nearly parallel to its sides.
+/// True if the chord from `at` towards q passes the node e (a neighbour of `at`, ahead of it
+/// along the chord) closer than clearance; a node behind `at` (the chord continues an edge)
+/// is never near.
+[[nodiscard]] bool passes_near(Point2 at, Point2 e, Point2 q, double clearance);
 
-/// True if the chord from `at` towards q leaves, beside the edge from `at` to e, an angle whose
-/// sine is below kMinSplitSine (an angle near 180° is fine: that node becomes flat).
-[[nodiscard]] bool cuts_needle(Point2 at, Point2 e, Point2 q);
-
-/// Least distance a well-conditioned chord keeps from nodes and edges it does not end on:
-/// max(1e-6 · a, 64 ulps of `magnitude`), magnitude the largest |coordinate| near the chord.
+/// Least distance of a well-conditioned chord from nodes and edges it does not end on:
+/// max(1e-9 · a, 256 ulps of `magnitude`), magnitude the largest |coordinate| near the chord.
 [[nodiscard]] double chord_clearance(double a, double magnitude);
 
 /// Number of half-edges from ei (inclusive) to ej (exclusive) along their common cycle.

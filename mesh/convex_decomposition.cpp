@@ -44,9 +44,10 @@ constexpr double kOffAxisPenalty = 4.0;
 
 double cross(Point2 p, Point2 q) { return p.x * q.y - p.y * q.x; }
 
-/// The chord from c.at towards q cuts a needle beside either edge of the corner (chord.hpp).
-bool cuts_needle(const Corner& c, Point2 q) {
-  return mesh::cuts_needle(c.at, c.prev, q) || mesh::cuts_needle(c.at, c.next, q);
+/// The chord from c.at towards q passes either neighbour of the corner nearer than clearance.
+bool passes_near(const Corner& c, Point2 q, double clearance) {
+  return mesh::passes_near(c.at, c.prev, q, clearance) ||
+         mesh::passes_near(c.at, c.next, q, clearance);
 }
 double dist(Point2 p, Point2 q) { return std::hypot(q.x - p.x, q.y - p.y); }
 Point2 lerp(Point2 p, Point2 q, double t) { return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; }
@@ -415,7 +416,7 @@ class Decomposer {
   [[nodiscard]] bool conditioned(const Corner& cv, const Corner& cu, NodeId nv, NodeId nu,
                                  std::uint32_t skip_edge = kNoTag) const {
     if (!strict_) return true;
-    return !cuts_needle(cv, cu.at) && !cuts_needle(cu, cv.at) &&
+    return !passes_near(cv, cu.at, clearance_) && !passes_near(cu, cv.at, clearance_) &&
            edges_.segment_has_clearance(cv.at, cu.at, nv, nu, clearance_, skip_edge);
   }
 

@@ -70,17 +70,12 @@ bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j)
 bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t j, double a) {
   const std::uint32_t n = shape.size();
   const Point2 p = shape.points[i], q = shape.points[j];
-  const double len = std::hypot(q.x - p.x, q.y - p.y);
   const double clearance =
       chord_clearance(a, std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)}));
-  auto keeps_off = [&](std::uint32_t k) {
-    const Point2 r = shape.points[k];
-    return std::abs((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x)) >= clearance * len;
-  };
   for (const std::uint32_t k : {(i + 1) % n, (i + n - 1) % n})
-    if (cuts_needle(p, shape.points[k], q) || !keeps_off(k)) return false;
+    if (passes_near(p, shape.points[k], q, clearance)) return false;
   for (const std::uint32_t k : {(j + 1) % n, (j + n - 1) % n})
-    if (cuts_needle(q, shape.points[k], p) || !keeps_off(k)) return false;
+    if (passes_near(q, shape.points[k], p, clearance)) return false;
   return true;
 }
 

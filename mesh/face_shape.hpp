@@ -34,8 +34,8 @@ std::vector<std::uint32_t> side_counts(const FaceShape& shape);
 bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j);
 
 /// Floating point, for a chord that chord_is_interior accepts: it is well-conditioned
-/// (chord.hpp) — it cuts off no needle at i or j, and the four nodes next to its ends keep
-/// chord_clearance(a, ·) from its line, so neither piece is a rounding-level sliver. O(1).
+/// (chord.hpp): the four nodes next to its ends keep chord_clearance(a, ·) from it, so neither
+/// piece is a rounding-level sliver. O(1).
 bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t j, double a);
 
 }  // namespace quadra::mesh

@@ -15,6 +15,7 @@
 // of 180°: each b_i is a corner of exactly two ring quads, each with one boundary edge at b_i.
 #include "mesh/ring_fan_fill.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -44,23 +45,16 @@ std::vector<Point2> inner_ring(const std::vector<Point2>& ring, const Point2& c,
   return out;
 }
 
-bool strictly_convex_polygon(const std::vector<Point2>& p) {
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i)
-    if (exact_orientation(p[i], p[(i + 1) % n], p[(i + 2) % n]) <= 0) return false;
-  return true;
-}
-
 /// Quads of the inner polygon (indices 0..n−1 local): best template if small, else the ladder.
 std::optional<FillPlan> inner_plan(const std::vector<Point2>& inner) {
   std::optional<FillPlan> best = best_template_plan(inner);
-  if (!strictly_convex_polygon(inner)) return best;
   FillPlan ladder;
   ladder.points = inner;
   ladder.num_boundary = std::uint32_t(inner.size());
   std::vector<std::uint32_t> v(inner.size());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::uint32_t(i);
-  ladder.quads = ladder_quads(inner, v);
+  ladder.quads = ladder_quads(inner, v);  // empty when no rotation has only convex rungs
+  if (ladder.quads.empty()) return best;
   if (!best || plan_score(ladder) > plan_score(*best)) best = std::move(ladder);
   return best;
 }
@@ -146,15 +140,34 @@ std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
                                    const std::vector<std::uint32_t>& v) {
   const std::size_t n = v.size();
   const std::size_t step = n > 32 ? n / 16 : 1;
+  std::vector<std::size_t> starts;
+  for (std::size_t s = 0; s < n / 2; s += step) starts.push_back(s);
+  // Starts at the corners too: on a needle with flat sides the ladder must begin at the tip
+  // (or the pairs slide onto one side); s and s + n/2 give the same ladder.
+  std::vector<Point2> ring(n);
+  for (std::size_t i = 0; i < n; ++i) ring[i] = pts[v[i]];
+  for (std::size_t i = 0; i < n; ++i)
+    if (turn_at(ring, i) >= kCornerTurn) {
+      starts.push_back(i % (n / 2));
+      starts.push_back((i + 1) % n % (n / 2));
+    }
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   std::vector<PlanQuad> best;
   double best_score = -3.0;
-  for (std::size_t s = 0; s < n / 2; s += step) {
+  for (std::size_t s : starts) {
     std::vector<PlanQuad> quads;
     double lo = 1.0;
     for (std::size_t j = 0; j + 2 <= n / 2; ++j) {
       const PlanQuad q{v[(s + j) % n], v[(s + j + 1) % n], v[(s + 2 * n - 2 - j) % n],
                        v[(s + 2 * n - 1 - j) % n]};
-      lo = std::min(lo, scaled_jacobian(pts[q[0]], pts[q[1]], pts[q[2]], pts[q[3]]));
+      const Point2 &a = pts[q[0]], &b = pts[q[1]], &c = pts[q[2]], &d = pts[q[3]];
+      // Exact: a polygon with flat runs can give degenerate rungs (both pairs on one side).
+      if (!strictly_convex_quad(a, b, c, d)) {
+        lo = -3.0;
+        break;
+      }
+      lo = std::min(lo, scaled_jacobian(a, b, c, d));
       quads.push_back(q);
     }
     if (lo > best_score) best_score = lo, best = std::move(quads);

@@ -13,8 +13,10 @@ namespace quadra::mesh {
 /// the vertex mean. std::nullopt if none qualifies.
 std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring);
 
-/// Quads (ladder of diagonals) of a strictly convex polygon with an even number of vertices,
-/// given by indices: (v[s+j], v[s+j+1], v[s−2−j], v[s−1−j]) for the start s of best quality.
+/// Quads (ladder of diagonals) of a convex polygon with an even number of vertices, given by
+/// indices: (v[s+j], v[s+j+1], v[s−2−j], v[s−1−j]) for the start s of best quality among
+/// evenly spaced starts and those at the corners; every rung is checked exactly (flat runs can
+/// give degenerate ones), and the result is empty when no start gives only convex rungs.
 std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
                                    const std::vector<std::uint32_t>& v);
 

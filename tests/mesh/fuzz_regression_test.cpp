@@ -122,6 +122,16 @@ TEST(MeshFuzzRegression, TwoTrianglesAtAVertexFarFromTheOrigin) {
   EXPECT_EQ(refusal(p, (15318.0 + 10657.0) * f), "");
 }
 
+// Findings of the second 2026-12-15 run (tests/fuzz/corpus/mesh/finding-needle-{1,2}): needles
+// with an apex of 0.0017° and 0.005° (aspect 3e8 and 1e4) near the origin. Every chord across a
+// needle is nearly parallel to its sides, and a first rule for well-conditioned chords (a least
+// angle) refused them all, leaving the whole needle to the ring fallback, which failed; chords
+// are now judged by their distance from other nodes, in ulps.
+TEST(MeshFuzzRegression, NeedlesAreSplitAcross) {
+  EXPECT_EQ(refusal(polygon({{-32768, 3}, {0, -1}, {-1, -1}}), 32768.0 / 46), "");
+  EXPECT_EQ(refusal(polygon({{0, 0}, {0, -1}, {-1, -12545}}), 12545.0 / 10), "");
+}
+
 // The same wedge near the origin (doubles 1e-26 apart there) is meshed validly.
 TEST(MeshFuzzRegression, TheSameSliverNearTheOriginIsMeshed) {
   const double f = std::ldexp(1.0, -32);
