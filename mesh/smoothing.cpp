@@ -11,10 +11,11 @@
 // incident quads' minimum scaled Jacobian does not decrease (when it stays equal, their sum must
 // increase, so a sweep never cycles). Sweeps in node id order; stops early if nothing moved.
 //
-// Speed and memory (docs/benchmarks.md). The link ring of every interior node (edge and
-// diagonal neighbours, counter-clockwise: 2 ids per incident quad) is built once into one flat
-// array indexed by node id (CSR), and the coordinates are copied into a flat array, written back
-// at the end. A node is re-visited only if it or a node of one of its incident quads moved since
+// Speed and memory (docs/benchmarks.md). The link ring of an interior node (edge and diagonal
+// neighbours, counter-clockwise: 2 ids per incident quad) is built when the node is first
+// visited, into one flat array, and dropped again if all its quads are rectangles (it is rebuilt
+// should a neighbour move); the coordinates are copied into a flat array, written back at the
+// end. A node is re-visited only if it or a node of one of its incident quads moved since
 // its last visit: the outcome of smooth_node is a deterministic function of exactly those
 // positions, so a node whose neighbourhood did not change would not move again, and skipping it
 // gives bit for bit the result of full sweeps. A candidate is rejected at its first invalid
@@ -52,19 +53,22 @@ struct Fan {
 /// quads; otherwise out is left unchanged and false is returned. The outgoing half-edges come
 /// counter-clockwise, so quad j's last node C is quad j+1's first node A.
 bool interior_link(const Dcel& dcel, NodeId n, std::vector<std::uint32_t>& out) {
+  // The rotation of Dcel::for_each_outgoing, written out: no std::function call per half-edge
+  // (this loop runs once per node of a 1e6-quad mesh).
   const std::size_t start = out.size();
-  bool ok = true;
-  dcel.for_each_outgoing(n, [&](HalfedgeId h) {
-    if (!ok) return;
+  const HalfedgeId first = dcel.node(n).halfedge;
+  HalfedgeId h = first;
+  do {
     const HalfedgeId h1 = dcel.next(h), h2 = dcel.next(h1), h3 = dcel.next(h2);
-    if (dcel.is_boundary(h) || dcel.face_of(h) == kOuter || dcel.next(h3) != h) {
-      ok = false;
-      return;
+    if (dcel.face_of(h) == kOuter || dcel.face_of(dcel.twin(h)) == kOuter || dcel.next(h3) != h) {
+      out.resize(start);
+      return false;
     }
-    out.push_back(dcel.target(h).idx());
-    out.push_back(dcel.target(h1).idx());
-  });
-  if (!ok || out.size() - start < 6) {
+    out.push_back(dcel.origin(h1).idx());
+    out.push_back(dcel.origin(h2).idx());
+    h = dcel.twin(dcel.prev(h));
+  } while (h != first);
+  if (out.size() - start < 6) {
     out.resize(start);
     return false;
   }
@@ -83,15 +87,10 @@ class Smoother {
     const std::uint32_t cap = dcel.node_capacity();
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
-    // Two entries per outgoing half-edge at most: reserved once, no regrowth (peak memory).
-    link_ring_.reserve(2 * std::size_t(dcel.halfedge_capacity()));
-    offset_.resize(cap + 1);
-    offset_[0] = 0;
-    for (std::uint32_t i = 0; i < cap; ++i) {
-      const NodeId n{i};
-      if (!dcel.is_removed(n) && dcel.node(n).halfedge.valid()) interior_link(dcel, n, link_ring_);
-      offset_[i + 1] = std::uint32_t(link_ring_.size());
-    }
+    link_start_.assign(cap, kUnbuilt);
+    // Reserved once at the most the rings can take (a count and 2 ids per outgoing half-edge):
+    // no regrowth; what is not written is not touched (peak memory).
+    links_.reserve(std::size_t(cap) + 2 * std::size_t(dcel.halfedge_capacity()));
     dirty_.assign(cap, 1);
   }
 
@@ -103,22 +102,58 @@ class Smoother {
       for (std::uint32_t n = 0; n < cap; ++n) {
         if (!dirty_[n]) continue;
         dirty_[n] = 0;
-        if (offset_[n] == offset_[n + 1]) continue;  // not an interior node
-        if (smooth_node(n)) {
+        if (!build_link(n)) continue;  // not an interior node
+        const Visit v = smooth_node(n);
+        if (v == Visit::kMoved) {
           moved = true;
           dirty_[n] = 1;
-          for (std::uint32_t k = offset_[n]; k < offset_[n + 1]; ++k) dirty_[link_ring_[k]] = 1;
+          const Fan ws = fan(n);
+          for (std::size_t k = 0; k < 2 * ws.size(); ++k) dirty_[ws.link[k]] = 1;
+        } else if (v == Visit::kRectangles) {
+          drop_last_link(n);
         }
       }
       if (!moved) break;
     }
     for (std::uint32_t n = 0; n < cap; ++n)
-      if (offset_[n] != offset_[n + 1]) dcel_.set_point(NodeId{n}, pos_[n]);
+      if (link_start_[n] < kUnbuilt) dcel_.set_point(NodeId{n}, pos_[n]);
   }
 
  private:
+  /// link_start_ values besides a position in links_: not yet built (or dropped), not interior.
+  static constexpr std::uint32_t kUnbuilt = 0xfffffffeu, kNotInterior = 0xffffffffu;
+
+  /// Makes sure node n's link ring is in links_ (appended on first need); false if n is not an
+  /// interior node. Rings are built lazily, in visit order, so a node whose quads are all
+  /// rectangles, and stay so, never stores one (a structured grid of 1e6 quads: 32 MB less).
+  bool build_link(std::uint32_t n) {
+    if (link_start_[n] != kUnbuilt) return link_start_[n] != kNotInterior;
+    const NodeId id{n};
+    const std::size_t start = links_.size();
+    links_.push_back(0);  // the ring's quad count, set below
+    if (dcel_.is_removed(id) || !dcel_.node(id).halfedge.valid() ||
+        !interior_link(dcel_, id, links_)) {
+      links_.pop_back();
+      link_start_[n] = kNotInterior;
+      return false;
+    }
+    links_[start] = std::uint32_t((links_.size() - start - 1) / 2);
+    link_start_[n] = std::uint32_t(start);
+    return true;
+  }
+
+  /// Forgets node n's ring if it is the last one built (it is rebuilt if n is visited again).
+  void drop_last_link(std::uint32_t n) {
+    const std::size_t start = link_start_[n];
+    if (start + 1 + 2 * std::size_t(links_[start]) != links_.size()) return;
+    links_.resize(start);
+    link_start_[n] = kUnbuilt;
+  }
+
+  /// Node n's ring (built).
   [[nodiscard]] Fan fan(std::uint32_t n) const {
-    return {link_ring_.data() + offset_[n], (offset_[n + 1] - offset_[n]) / 2};
+    const std::uint32_t* ring = links_.data() + link_start_[n];
+    return {ring + 1, ring[0]};
   }
 
   /// Exact sign of the corner cross product det = left - right (Shewchuk's stage-A filter on
@@ -151,8 +186,6 @@ class Smoother {
       const double inv_ab = 1.0 / std::sqrt(bx * bx + by * by);
       fixed_.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc});
     }
-    det_.resize(3 * ws.size());
-    inv_r_.resize(ws.size());
     return true;
   }
 
@@ -161,11 +194,19 @@ class Smoother {
   /// from the corner cross products and inverse edge lengths (each edge P-A once). With
   /// reject_below set, stops (returning an invalid result) at the first non-convex quad or the
   /// first quad whose scaled Jacobian is below that bound: such a candidate fails the
-  /// acceptance test either way.
+  /// acceptance test either way. One pass over the quads, so a rejected candidate skips the
+  /// corner tests of the quads after the first bad one.
   LocalQuality local_quality(const Point2& p, const Fan& ws, double reject_below = -INFINITY) {
     LocalQuality q;
     constexpr LocalQuality kInvalid{false, -2.0, 0.0};
     const std::size_t nw = ws.size();
+    auto inv_len = [&](std::size_t j) {  // 1 / |P - A_j|
+      const Point2& a = pos_[ws.a(j)];
+      const double dx = a.x - p.x, dy = a.y - p.y;
+      return 1.0 / std::sqrt(dx * dx + dy * dy);
+    };
+    const double r0 = inv_len(0);
+    double ra = r0;
     for (std::size_t j = 0; j < nw; ++j) {
       const Point2 &a = pos_[ws.a(j)], &b = pos_[ws.b(j)], &c = pos_[ws.c(j)];
       // corner P: next A, prev C
@@ -180,22 +221,16 @@ class Smoother {
       const double cpx = p.x - c.x, cpy = p.y - c.y, cbx = b.x - c.x, cby = b.y - c.y;
       const double cl = cpx * cby, cr = cpy * cbx;
       if (!left_turn(cl, cr, b, c, p)) return kInvalid;
-      det_[3 * j] = pl - pr;
-      det_[3 * j + 1] = al - ar;
-      det_[3 * j + 2] = cl - cr;
-      inv_r_[j] = pax * pax + pay * pay;  // |P - A|², inverted below
-    }
-    for (std::size_t j = 0; j < nw; ++j) inv_r_[j] = 1.0 / std::sqrt(inv_r_[j]);
-    for (std::size_t j = 0; j < nw; ++j) {
       const FixedPart& fx = fixed_[j];
-      const double ra = inv_r_[j], rc = inv_r_[j + 1 == nw ? 0 : j + 1];
-      const double sj_p = det_[3 * j] * ra * rc;
-      const double sj_a = det_[3 * j + 1] * fx.inv_ab * ra;
-      const double sj_c = det_[3 * j + 2] * rc * fx.inv_bc;
+      const double rc = j + 1 == nw ? r0 : inv_len(j + 1);  // C_j is A_{j+1}
+      const double sj_p = (pl - pr) * ra * rc;
+      const double sj_a = (al - ar) * fx.inv_ab * ra;
+      const double sj_c = (cl - cr) * rc * fx.inv_bc;
       const double sj = std::min(std::min(sj_p, sj_a), std::min(fx.sj_b, sj_c));
       if (sj < reject_below) return kInvalid;
       q.min_sj = std::min(q.min_sj, sj);
       q.sum_sj += sj;
+      ra = rc;
     }
     return q;
   }
@@ -279,17 +314,19 @@ class Smoother {
     return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
   }
 
-  /// Tries the candidates for one node; returns true if it moved. Candidates: the angle-based
+  enum class Visit { kMoved, kStayed, kRectangles };
+
+  /// Tries the candidates for one node and says whether it moved. Candidates: the angle-based
   /// and Laplacian targets, then an ascent step, each with backtracking (1, 1/2, 1/4, 1/8).
-  bool smooth_node(std::uint32_t n) {
+  Visit smooth_node(std::uint32_t n) {
     const Fan ws = fan(n);
     const Point2 p = pos_[n];
-    if (!prepare(ws)) return false;  // every candidate would be invalid
+    if (!prepare(ws)) return Visit::kStayed;  // every candidate would be invalid
     const LocalQuality old = local_quality(p, ws);
     // Every incident quad already has scaled Jacobian 1 (a rectangle): nothing can improve, so
     // skip the candidates (structured grids of orthogonal polygons cost nothing here).
     // (To the rounding of the products of inverse lengths: 1 − 1e-14.)
-    if (old.valid && old.min_sj >= 1.0 - 1e-14) return false;
+    if (old.valid && old.min_sj >= 1.0 - 1e-14) return Visit::kRectangles;
     auto try_towards = [&](const Point2& target) {
       for (double t : {1.0, 0.5, 0.25, 0.125}) {
         const Point2 cand = towards(p, target, t);
@@ -301,21 +338,20 @@ class Smoother {
       }
       return false;
     };
-    if (try_towards(angle_target(p, ws))) return true;
-    if (try_towards(laplacian_target(ws))) return true;
-    return try_towards(ascent_target(p, ws));
+    if (try_towards(angle_target(p, ws)) || try_towards(laplacian_target(ws)) ||
+        try_towards(ascent_target(p, ws)))
+      return Visit::kMoved;
+    return Visit::kStayed;
   }
 
   Dcel& dcel_;
-  std::vector<Point2> pos_;            // coordinates of every node, by node id
-  std::vector<std::uint32_t> offset_;  // node n's link ring: link_ring_[offset_[n], offset_[n+1])
-  std::vector<std::uint32_t> link_ring_;  // CSR of the link rings (empty: not interior)
-  std::vector<std::uint8_t> dirty_;       // re-visit: its neighbourhood moved since its last visit
-  std::vector<FixedPart> fixed_;          // scratch of prepare / local_quality
-  std::vector<double> det_;               // scratch of local_quality: corner cross products
-  std::vector<double> inv_r_;             // scratch of local_quality: 1 / |P - A| per wedge
-  std::vector<Point2> link_;              // scratch of angle_target: link ring coordinates
-  std::vector<Point2> unit_;              // scratch of angle_target: unit link edges
+  std::vector<Point2> pos_;                // coordinates of every node, by node id
+  std::vector<std::uint32_t> link_start_;  // node n's ring in links_, or kUnbuilt / kNotInterior
+  std::vector<std::uint32_t> links_;       // rings as they are built: quad count, then the ids
+  std::vector<std::uint8_t> dirty_;        // re-visit: its neighbourhood moved since its last visit
+  std::vector<FixedPart> fixed_;           // scratch of prepare / local_quality
+  std::vector<Point2> link_;               // scratch of angle_target: link ring coordinates
+  std::vector<Point2> unit_;               // scratch of angle_target: unit link edges
 };
 
 }  // namespace

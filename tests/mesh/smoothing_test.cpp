@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -77,6 +78,35 @@ TEST(Smoothing, PerfectGridStaysPerfect) {
   smooth(d, 5);
   expect_valid_quad_mesh(d, ring);
   EXPECT_NEAR(quality(d).first, 1.0, 1e-12);
+}
+
+// Nodes whose quads are all rectangles store no link ring at first (smoothing.cpp); when a
+// neighbour moves, their quads stop being rectangles and their rings must be rebuilt: here the
+// nodes two steps from the one perturbed node start on rectangles and must move too.
+TEST(Smoothing, RectangleNodesNextToAMoveAreSmoothedToo) {
+  const auto ring = square_ring(8);
+  Dcel d = filled(ring);
+  NodeId centre;
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i) {
+    const Point2 p = d.point(NodeId{i});
+    if (std::abs(p.x - 0.5) < 1e-12 && std::abs(p.y - 0.5) < 1e-12) centre = NodeId{i};
+  }
+  ASSERT_TRUE(centre.valid());
+  d.set_point(centre, {0.53, 0.52});
+  const Dcel before = d;
+  const auto [min0, mean0] = quality(d);
+  smooth(d, 20);
+  expect_valid_quad_mesh(d, ring);
+  const auto [min1, mean1] = quality(d);
+  EXPECT_GT(min1, min0);
+  EXPECT_GT(mean1, mean0);
+  int far_moved = 0;  // nodes at Chebyshev distance 2 grid steps from the centre
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i) {
+    const Point2 p = before.point(NodeId{i});
+    const double dist = std::max(std::abs(p.x - 0.5), std::abs(p.y - 0.5));
+    if (std::abs(dist - 0.25) < 1e-9 && d.point(NodeId{i}) != p) ++far_moved;
+  }
+  EXPECT_GT(far_moved, 0);
 }
 
 TEST(Smoothing, FallbackMeshDoesNotGetWorse) {
