@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/maximum_weighted_matching.hpp>
+#include <boost/graph/max_cardinality_matching.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -82,28 +82,29 @@ std::vector<std::size_t> choose_greedy(const std::vector<Candidate>& cands, std:
   return chosen;
 }
 
-/// Maximum-weight matching on the triangle adjacency graph. Integer weights B + q with
-/// q = 1 + round(1000 · (1 − cost / 90)) in [1, 1001] and B = 1002 · (ntri / 2 + 1): one more
-/// quad outweighs any difference of quality, so the matching has maximum cardinality and,
-/// among those, the best total quality.
+/// Maximum-cardinality matching on the triangle adjacency graph, started from the greedy one:
+/// Edmonds' augmenting paths (boost::edmonds_augmenting_path_finder) add quads until none can
+/// be added, each path flipping the fewest greedy choices it must. Boost 1.74's
+/// maximum_weighted_matching is not used: it runs for minutes or crashes on a few thousand
+/// triangles (boostorg/graph#199, #223, #399; rewritten in #400, after Debian 12's Boost).
 std::vector<std::size_t> choose_matching(const std::vector<Candidate>& cands, std::size_t ntri) {
-  using Graph =
-      boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                            boost::property<boost::edge_weight_t, long long>>;
-  // Without an edge Boost's matching doubles numeric_limits<long long>::min() (signed overflow,
-  // caught by UBSan): nothing to match anyway.
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+  using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
   if (cands.empty()) return {};
   Graph g(ntri);
-  const long long base = 1002LL * (static_cast<long long>(ntri) / 2 + 1);
-  for (const Candidate& c : cands) {
-    const long long q = 1 + std::llround(1000.0 * (1.0 - c.cost / 90.0));
-    boost::add_edge(c.t1, c.t2, base + q, g);
+  for (const Candidate& c : cands) boost::add_edge(c.t1, c.t2, g);
+  const Vertex none = boost::graph_traits<Graph>::null_vertex();
+  std::vector<Vertex> mate(ntri, none);
+  for (std::size_t c : choose_greedy(cands, ntri))
+    mate[cands[c].t1] = cands[c].t2, mate[cands[c].t2] = cands[c].t1;
+  const auto index = boost::get(boost::vertex_index, g);
+  boost::edmonds_augmenting_path_finder<Graph, Vertex*, decltype(index)> augment(g, mate.data(),
+                                                                                 index);
+  while (augment.augment_matching()) {
   }
-  std::vector<boost::graph_traits<Graph>::vertex_descriptor> mate(ntri);
-  boost::maximum_weighted_matching(g, mate.data());
+  augment.get_current_matching(mate.data());
   // Map each matched pair back to its candidate (at most one candidate per pair).
   std::vector<std::size_t> chosen;
-  const auto none = boost::graph_traits<Graph>::null_vertex();
   for (std::size_t c = 0; c < cands.size(); ++c)
     if (mate[cands[c].t1] != none && mate[cands[c].t1] == cands[c].t2) chosen.push_back(c);
   return chosen;

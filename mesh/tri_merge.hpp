@@ -1,6 +1,6 @@
 #pragma once
 // The triangulate-and-merge baseline: adjacent triangles merged into strictly convex quads,
-// greedily (best pairs first) or by a maximum-weight matching (Boost.Graph). Triangles that
+// greedily (best pairs first) or by a maximum-cardinality matching (Boost.Graph). Triangles that
 // find no partner stay in the mesh: the "trapped" triangles the direct method avoids.
 #include <array>
 #include <cstddef>
@@ -15,7 +15,7 @@ namespace quadra::mesh {
 /// How pairs of triangles are chosen.
 enum class MergeMethod {
   greedy,    ///< candidate pairs sorted by cost, taken while both triangles are free
-  matching,  ///< boost::maximum_weighted_matching: most quads first, then the lowest cost
+  matching,  ///< maximum-cardinality matching (Edmonds) grown from the greedy one: most quads
 };
 
 /// Default of the smallest scaled Jacobian a merged quad must exceed: corners between about
