@@ -2,6 +2,8 @@
 // SVG or PNG surface, written through a temporary file).
 #include "apps/plot_sweep.hpp"
 
+#include "mesh/io/cairo_render.hpp"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -11,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "geometry/input_error.hpp"
@@ -204,12 +207,6 @@ void draw(cairo_t* cr, const std::vector<SweepRow>& rows, double width, double h
   }
 }
 
-cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
-  auto* out = static_cast<std::ostream*>(closure);
-  out->write(reinterpret_cast<const char*>(data), length);
-  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
 }  // namespace
 
 std::vector<std::size_t> pareto_front(const std::vector<double>& x, const std::vector<double>& y) {
@@ -231,19 +228,14 @@ void plot_sweep(const std::filesystem::path& path, const std::vector<SweepRow>& 
     throw geometry::InputError("--plot " + path.string() + ": use .svg or .png");
   const double width = kMargin * 2 + 4 * (kPanelW + kGap + 20) + 130;
   const double height = kMargin * 2 + kFigures * (kPanelH + kGap) + 330;
+  const auto format = ext == ".svg" ? mesh::PictureFormat::kSvg : mesh::PictureFormat::kPng;
   mesh::io::write_file_atomically(path, [&](std::ostream& out) {
-    cairo_surface_t* surface =
-        ext == ".svg" ? cairo_svg_surface_create_for_stream(write_to_stream, &out, width, height)
-                      : cairo_image_surface_create(CAIRO_FORMAT_RGB24, int(width), int(height));
-    cairo_t* cr = cairo_create(surface);
-    draw(cr, rows, width, height);
-    cairo_destroy(cr);
-    if (ext == ".png") cairo_surface_write_to_png_stream(surface, write_to_stream, &out);
-    cairo_surface_finish(surface);
-    const cairo_status_t status = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS)
-      throw geometry::InputError("--plot " + path.string() + ": " + cairo_status_to_string(status));
+    try {
+      mesh::render_picture(out, format, width, height,
+                           [&](cairo_t* cr) { draw(cr, rows, width, height); });
+    } catch (const std::runtime_error& e) {
+      throw geometry::InputError("--plot " + path.string() + ": " + e.what());
+    }
   });
 }
 

@@ -1,6 +1,8 @@
 // DCEL pictures with cairo: faces by size class, edges, boundary, nodes by kind, title, legend.
 #include "mesh/io/dcel_picture.hpp"
 
+#include "mesh/io/cairo_render.hpp"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -270,17 +272,6 @@ void draw(cairo_t* cr, const Dcel& d, const std::vector<NodeKind>& kind, const F
   draw_band(cr, F, o, title, dcel_picture_counts(d), r);
 }
 
-cairo_status_t to_stream(void* closure, const unsigned char* data, unsigned int length) {
-  auto* out = static_cast<std::ostream*>(closure);
-  out->write(reinterpret_cast<const char*>(data), length);
-  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
-void check(cairo_status_t s, const char* what) {
-  if (s != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(s));
-}
-
 }  // namespace
 
 FaceSizeClass face_size_class(std::uint32_t outer_nodes, std::size_t inner_cycles) {
@@ -319,32 +310,8 @@ void write_dcel_picture(std::ostream& out, PictureFormat format, const Dcel& dce
                         const std::string& title, const PictureOptions& options) {
   const std::vector<NodeKind> kind = node_kinds(dcel);
   const Frame F = frame(dcel, kind, options);
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      nullptr, &cairo_surface_destroy);
-  switch (format) {
-    case PictureFormat::kSvg:
-      surface.reset(cairo_svg_surface_create_for_stream(to_stream, &out, F.width, F.height));
-      break;
-    case PictureFormat::kPdf:
-      surface.reset(cairo_pdf_surface_create_for_stream(to_stream, &out, F.width, F.height));
-      break;
-    case PictureFormat::kPng:
-      surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(F.width), int(F.height)));
-      break;
-  }
-  check(cairo_surface_status(surface.get()), "cannot create surface");
-  {
-    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
-                                                          &cairo_destroy);
-    draw(cr.get(), dcel, kind, F, options, title);
-    check(cairo_status(cr.get()), "drawing failed");
-  }
-  if (format == PictureFormat::kPng) {
-    cairo_surface_flush(surface.get());
-    check(cairo_surface_write_to_png_stream(surface.get(), to_stream, &out), "PNG write failed");
-  }
-  cairo_surface_finish(surface.get());
-  check(cairo_surface_status(surface.get()), "write failed");
+  render_picture(out, format, F.width, F.height,
+                 [&](cairo_t* cr) { draw(cr, dcel, kind, F, options, title); });
 }
 
 void write_dcel_picture(const std::filesystem::path& path, const Dcel& dcel,

@@ -1,6 +1,8 @@
 // Mesh pictures with cairo: one drawing function, SVG / PNG / PDF surfaces.
 #include "mesh/io/svg_writer.hpp"
 
+#include "mesh/io/cairo_render.hpp"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -495,46 +497,10 @@ void draw_field_picture(cairo_t* cr, const QuadMesh& mesh, const FieldPicture& f
   }
 }
 
-cairo_status_t to_stream(void* closure, const unsigned char* data, unsigned int length) {
-  auto* out = static_cast<std::ostream*>(closure);
-  out->write(reinterpret_cast<const char*>(data), length);
-  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
-void check(cairo_status_t s, const char* what) {
-  if (s != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(s));
-}
-
 /// Creates the surface for format, runs draw on it, writes the result to out.
 void render(std::ostream& out, PictureFormat format, const Layout& L,
             const std::function<void(cairo_t*)>& draw) {
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      nullptr, &cairo_surface_destroy);
-  switch (format) {
-    case PictureFormat::kSvg:
-      surface.reset(cairo_svg_surface_create_for_stream(to_stream, &out, L.width, L.height));
-      break;
-    case PictureFormat::kPdf:
-      surface.reset(cairo_pdf_surface_create_for_stream(to_stream, &out, L.width, L.height));
-      break;
-    case PictureFormat::kPng:
-      surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(L.width), int(L.height)));
-      break;
-  }
-  check(cairo_surface_status(surface.get()), "cannot create surface");
-  {
-    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
-                                                          &cairo_destroy);
-    draw(cr.get());
-    check(cairo_status(cr.get()), "drawing failed");
-  }
-  if (format == PictureFormat::kPng) {
-    cairo_surface_flush(surface.get());
-    check(cairo_surface_write_to_png_stream(surface.get(), to_stream, &out), "PNG write failed");
-  }
-  cairo_surface_finish(surface.get());
-  check(cairo_surface_status(surface.get()), "write failed");
+  render_picture(out, format, L.width, L.height, draw);
 }
 
 }  // namespace
