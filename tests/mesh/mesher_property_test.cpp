@@ -9,15 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
 #include <random>
-#include <set>
 #include <string>
 
 #include "geometry/input_error.hpp"
-#include "geometry/predicates.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/io/msh_writer.hpp"
+#include "mesh/mesh_guarantees.hpp"
 #include "mesh/meshcheck_support.hpp"
 #include "mesh/polygon_generators.hpp"
 #include "mesh/quad_mesher.hpp"
@@ -27,53 +25,10 @@ namespace {
 
 using test::Rings;
 
-double ring_area(const std::vector<Point2>& r) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < r.size(); ++i)
-    s += r[i].x * r[(i + 1) % r.size()].y - r[(i + 1) % r.size()].x * r[i].y;
-  return 0.5 * s;
-}
-
 double polygon_area(const geometry::Polygon& p) {
-  double s = ring_area(p.outer.points);
-  for (const auto& h : p.holes) s += ring_area(h.points);
-  return s;
-}
-
-/// Everything the mesher guarantees, checked without trusting it. Returns "" or a problem.
-std::string check_guarantees(const QuadMesh& m, const geometry::Polygon& p) {
-  double area = 0.0;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
-  for (const auto& q : m.quads) {
-    for (int c = 0; c < 4; ++c) {
-      const Point2 a = m.nodes[q[c]], b = m.nodes[q[(c + 1) % 4]], d = m.nodes[q[(c + 2) % 4]];
-      if (geometry::orientation(a, b, d) <= 0) return "a quad corner is not strictly convex";
-      area += 0.5 * (a.x * b.y - b.x * a.y);
-      if (++directed[{q[c], q[(c + 1) % 4]}] > 1) return "an edge is used twice in one direction";
-    }
-  }
-  // Conforming: a directed edge without its reverse is on the boundary, and those are exactly
-  // the boundary segments.
-  std::set<std::pair<std::uint32_t, std::uint32_t>> boundary;
-  for (const auto& [e, n] : directed)
-    if (!directed.count({e.second, e.first})) boundary.insert(e);
-  if (boundary.size() != m.boundary.size()) return "boundary edges differ from the segments";
-  for (const auto& s : m.boundary)
-    if (!boundary.count({s.a, s.b})) return "a boundary segment is not a quad edge";
-  const double want = polygon_area(p);
-  if (std::abs(area - want) > 1e-9 * std::abs(want)) return "areas do not add up";
-  // Every input vertex is a node.
-  std::set<std::pair<double, double>> nodes;
-  for (const Point2& n : m.nodes) nodes.insert({n.x, n.y});
-  auto kept = [&](const geometry::Ring& r) {
-    for (const Point2& v : r.points)
-      if (!nodes.count({v.x, v.y})) return false;
-    return true;
-  };
-  if (!kept(p.outer)) return "an input vertex is not a node";
-  for (const auto& h : p.holes)
-    if (!kept(h)) return "a hole vertex is not a node";
-  return "";
+  double s = test::twice_area(p.outer.points, p.outer.points[0]);
+  for (const auto& h : p.holes) s += test::twice_area(h.points, p.outer.points[0]);
+  return 0.5 * s;
 }
 
 geometry::RawPolygon raw(const Rings& rings) {
@@ -135,7 +90,7 @@ TEST(MesherProperties, ThousandGeneratedPolygons) {
         continue;
       }
       ++meshed;
-      const std::string problem = check_guarantees(m, p);
+      const std::string problem = test::check_guarantees(m, p);
       EXPECT_EQ(problem, "") << what << " a=" << opt.size;
       if (meshed % 50 == 0) {
         const auto dir = std::filesystem::temp_directory_path();
