@@ -1,6 +1,8 @@
 // Chords: the edges that the decomposition and the splitters add, subdivided with parity.
 #include "mesh/chord.hpp"
 
+#include "geometry/precision.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -69,8 +71,7 @@ bool passes_near(Point2 at, Point2 e, Point2 q, double clearance) {
 }
 
 double chord_clearance(double a, double magnitude) {
-  const double m = std::abs(magnitude);
-  return std::max(1e-9 * a, 256.0 * (std::nextafter(m, INFINITY) - m));
+  return std::max(1e-9 * a, 256.0 * geometry::ulp(magnitude));
 }
 
 }  // namespace quadra::mesh

@@ -55,12 +55,13 @@ FaceId add_chord(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej, std::uint32
 FaceId add_chord_through(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej,
                          const std::vector<Point2>& interior);
 
-/// Conditioning of chords (floating point, a preference; validity stays exact). A collinear run
-/// of the input, rounded off its line, lets an exactly valid chord pass a node at 1e-17 and
-/// leave a sliver no double fits in. A well-conditioned chord keeps chord_clearance from every
-/// node and edge it does not end on, the neighbours of its ends included. The clearance is in
-/// ulps (plus a tiny share of a), not an angle: a needle of the input is thin but meshable,
-/// and every chord across it is nearly parallel to its sides.
+// Conditioning of chords (floating point, a preference; validity stays exact). A collinear run
+// of the input, rounded off its line, lets an exactly valid chord pass a node at 1e-17 and
+// leave a sliver no double fits in. A well-conditioned chord keeps chord_clearance from every
+// node and edge it does not end on, the neighbours of its ends included. The clearance is in
+// ulps (plus a tiny share of a), not an angle: a needle of the input is thin but meshable,
+// and every chord across it is nearly parallel to its sides.
+
 /// True if the chord from `at` towards q passes the node e (a neighbour of `at`, ahead of it
 /// along the chord) closer than clearance; a node behind `at` (the chord continues an edge)
 /// is never near.

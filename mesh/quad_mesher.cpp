@@ -5,12 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "geometry/input_error.hpp"
+#include "geometry/polygon_measures.hpp"
+#include "geometry/precision.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/boundary_subdivision.hpp"
 #include "mesh/convex_decomposition.hpp"
@@ -23,17 +26,6 @@
 namespace quadra::mesh {
 
 namespace {
-
-double ring_area(const geometry::Ring& r) {
-  double s = 0.0;
-  const std::size_t n = r.points.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = r.points[i];
-    const auto& b = r.points[(i + 1) % n];
-    s += a.x * b.y - b.x * a.y;
-  }
-  return 0.5 * s;
-}
 
 /// Runs fn and records its wall time under name; the time limit is checked before and after.
 template <class Fn>
@@ -74,15 +66,14 @@ void check_sharp_corners(const geometry::Polygon& polygon, double a) {
       const double sine = (uy * wx - ux * wy) / (lu * lw);      // > 0: a left (convex) turn
       if (!(sine > 0.0) || ux * wx + uy * wy <= 0.0) continue;  // only convex corners < 90°
       const double height = std::min({a, lu, lw}) * sine / 2.0;
-      const double m = std::max(std::abs(v.x), std::abs(v.y));
-      const double ulp = std::nextafter(m, INFINITY) - m;
+      const double ulp = geometry::ulp(std::max(std::abs(v.x), std::abs(v.y)));
       if (height >= kMinUlpsAtCorner * ulp) continue;
       std::ostringstream msg;
       msg.precision(17);
       msg << geometry::ring_label(index) << " vertex " << r.source_vertex[i] << " at (" << v.x
           << ", " << v.y << "): its corner of ";
       msg.precision(3);
-      msg << std::asin(std::min(1.0, sine)) * 180.0 / 3.14159265358979323846
+      msg << std::asin(std::min(1.0, sine)) * 180.0 / std::numbers::pi
           << " degrees is too sharp for the precision of the coordinates at a = " << a
           << ": the quads in it would be " << height / ulp << " ulps (" << ulp << ") high, below "
           << kMinUlpsAtCorner << "; use a larger size or move the polygon nearer the origin";
@@ -121,7 +112,7 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
   };
   widen(polygon.outer);
   for (const auto& h : polygon.holes) widen(h);
-  const double ulp = std::nextafter(largest, INFINITY) - largest;
+  const double ulp = geometry::ulp(largest);
   if (a < kMinUlpsPerSize * ulp) {
     std::ostringstream msg;
     msg << "element size a = " << a
@@ -175,9 +166,7 @@ double StageTimes::total() const {
 }
 
 double estimate_quads(const geometry::Polygon& polygon, double a) {
-  double area = ring_area(polygon.outer);
-  for (const auto& h : polygon.holes) area += ring_area(h);  // holes are clockwise: negative
-  return area / (a * a);
+  return geometry::signed_area(polygon) / (a * a);  // holes are clockwise: negative
 }
 
 double estimate_mesh_bytes(const geometry::Polygon& polygon, double a) {

@@ -102,12 +102,8 @@ std::optional<Point2> sharp_corner_mean(const std::vector<Point2>& ring) {
   const std::size_t n = ring.size();
   Point2 sum{};
   std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2 &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
-    const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
-    if (std::atan2(ux * vy - uy * vx, ux * vx + uy * vy) > 10.0 * 3.14159265358979 / 180.0)
-      sum.x += b.x, sum.y += b.y, ++k;
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (turn_at(ring, i) > kCornerTurn) sum.x += ring[i].x, sum.y += ring[i].y, ++k;
   if (k < 3) return std::nullopt;
   return Point2{sum.x / double(k), sum.y / double(k)};
 }
