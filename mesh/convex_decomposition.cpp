@@ -412,7 +412,8 @@ class Decomposer {
     return best;
   }
 
-  /// Strict mode only: the chord cuts no needle at either end and keeps its clearance.
+  /// Strict mode only: the chord passes no neighbour of its ends and no other edge nearer than
+  /// the clearance.
   [[nodiscard]] bool conditioned(const Corner& cv, const Corner& cu, NodeId nv, NodeId nu,
                                  std::uint32_t skip_edge = kNoTag) const {
     if (!strict_) return true;
