@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "apps/commands.hpp"
 #include "apps/gmsh_mesher.hpp"
 #include "apps/heap_counter.hpp"
+#include "apps/isolated_call.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/number_parse.hpp"
 #include "geometry/polygon_io.hpp"
@@ -52,16 +54,27 @@ struct BenchArgs {
   bool matching = false;
   std::string write_meshes;
   std::string output;
+  double time_limit = 0.0;  ///< > 0: each run in a child process, stopped after this many seconds
+};
+
+/// A run's figures for the table: plain numbers, so that a run in a child process (--time-limit)
+/// sends them back through a pipe as they are.
+struct Figures {
+  std::uint64_t quads = 0, triangles = 0, invalid = 0;
+  double sj_min = std::nan(""), sj_p01 = std::nan(""), sj_mean = std::nan("");
+  double eta_mean = std::nan(""), angle_min = std::nan(""), angle_max = std::nan("");
+  double irregular_fraction = std::nan("");
+  double seconds = 0.0;       ///< wall seconds of the method (reading and writing files excluded)
+  double peak_heap_mb = 0.0;  ///< peak heap above the run's start, MB
 };
 
 /// One finished row.
 struct Row {
   std::string method, polygon;
-  double target = 0.0;  ///< target quad count (--quads) or NaN (--sizes)
-  double size = 0.0;    ///< element size a
-  mesh::MixedQualityReport q;
-  double seconds = 0.0;                ///< median wall seconds of the repeats
-  double peak_heap_mb = 0.0;           ///< largest per-run peak heap above the run's start, MB
+  double target = 0.0;        ///< target quad count (--quads) or NaN (--sizes)
+  double size = 0.0;          ///< element size a
+  Figures f;                  ///< quality of the last run; seconds: the median of the repeats
+  std::string status = "ok";  ///< ok, or "timeout …" / "error: …" / "crashed: …"
   double direct_ratio = std::nan("");  ///< this method's seconds / direct's seconds
 };
 
@@ -154,6 +167,80 @@ mesh::MixedMesh run_method(const std::string& method, const geometry::Polygon& p
   return gmsh_mesh(polygon, 2.0 * a, GmshSetting::allquad);
 }
 
+/// The table's figures of a mesh.
+Figures figures_of(const mesh::MixedMesh& m) {
+  const mesh::MixedQualityReport q = mesh::mixed_mesh_quality(m);
+  const auto& qq = q.quads;
+  Figures f;
+  f.quads = qq.quads;
+  f.triangles = q.triangles;
+  f.invalid = q.invalid;
+  f.sj_min = qq.scaled_jacobian.min;
+  f.sj_p01 = qq.scaled_jacobian.p01;
+  f.sj_mean = qq.scaled_jacobian.mean;
+  f.eta_mean = qq.eta.mean;
+  f.angle_min = qq.min_angle.min;
+  f.angle_max = qq.max_angle.max;
+  f.irregular_fraction = q.irregular_fraction;
+  return f;
+}
+
+/// One run of a method: its seconds and peak heap, and, when last is set, the quality figures
+/// and (if mesh_file is not empty) the mesh written there.
+Figures run_once(const std::string& method, const geometry::Polygon& polygon, double a,
+                 bool matching, bool last, const fs::path& mesh_file) {
+  const std::ptrdiff_t before = heap_live_bytes();
+  heap_reset_peak();
+  const auto start = std::chrono::steady_clock::now();
+  const mesh::MixedMesh m = run_method(method, polygon, a, matching);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double peak_mb = double(heap_peak_bytes() - before) / 1048576.0;
+  Figures f = last ? figures_of(m) : Figures{};
+  f.seconds = seconds;
+  f.peak_heap_mb = peak_mb;
+  if (last && !mesh_file.empty()) mesh::write_msh(mesh_file, m);
+  return f;
+}
+
+/// run_once, its failure caught: in this process, or with time_limit > 0 in a child process
+/// killed after time_limit wall seconds (a hung or crashing mesher then costs one row, not the
+/// table). Returns the figures, or the reason there are none.
+std::pair<Figures, std::string> run_guarded(const std::string& method,
+                                            const geometry::Polygon& polygon, double a,
+                                            bool matching, bool last, const fs::path& mesh_file,
+                                            double time_limit) {
+  if (time_limit <= 0.0) {
+    try {
+      return {run_once(method, polygon, a, matching, last, mesh_file), "ok"};
+    } catch (const std::exception& e) {
+      return {Figures{}, std::string("error: ") + e.what()};
+    }
+  }
+  const ChildOutcome c = run_in_child(
+      [&] {
+        try {
+          const Figures f = run_once(method, polygon, a, matching, last, mesh_file);
+          return "F" + std::string(reinterpret_cast<const char*>(&f), sizeof f);
+        } catch (const std::exception& e) {
+          return "E" + std::string(e.what());
+        }
+      },
+      time_limit);
+  if (c.kind == ChildOutcome::Kind::timed_out) {
+    std::ostringstream s;
+    s << "timeout: stopped after " << time_limit << " s (--time-limit)";
+    return {Figures{}, s.str()};
+  }
+  if (c.kind == ChildOutcome::Kind::died) return {Figures{}, "crashed: the run " + c.how};
+  if (c.payload.size() == 1 + sizeof(Figures) && c.payload[0] == 'F') {
+    Figures f;
+    std::memcpy(&f, c.payload.data() + 1, sizeof f);
+    return {f, "ok"};
+  }
+  return {Figures{}, "error: " + c.payload.substr(1)};
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -168,35 +255,45 @@ std::string num(double x, int digits) {
   return s.str();
 }
 
-/// The columns of a row, in header order.
+/// The columns of a row, in header order (the figures empty when the run failed).
 std::vector<std::string> cells(const Row& r, bool csv) {
-  const auto& qq = r.q.quads;
+  const Figures& f = r.f;
   const int d = csv ? 6 : 3;
-  return {r.method,
-          r.polygon,
-          std::isnan(r.target) ? "" : num(r.target, 0),
-          csv ? num(r.size, 9) : num(r.size, 5),
-          std::to_string(qq.quads + r.q.triangles),
-          std::to_string(qq.quads),
-          std::to_string(r.q.triangles),
-          std::to_string(r.q.invalid),
-          num(qq.scaled_jacobian.min, d),
-          num(qq.scaled_jacobian.p01, d),
-          num(qq.scaled_jacobian.mean, d),
-          num(qq.eta.mean, d),
-          num(qq.min_angle.min, csv ? 4 : 1),
-          num(qq.max_angle.max, csv ? 4 : 1),
-          num(r.q.irregular_fraction, d),
-          num(r.seconds, csv ? 6 : 3),
-          num(r.peak_heap_mb, csv ? 4 : 1),
-          num(r.direct_ratio, 2)};
+  std::vector<std::string> out = {r.method, r.polygon, std::isnan(r.target) ? "" : num(r.target, 0),
+                                  csv ? num(r.size, 9) : num(r.size, 5)};
+  if (r.status == "ok") {
+    const std::vector<std::string> figures = {std::to_string(f.quads + f.triangles),
+                                              std::to_string(f.quads),
+                                              std::to_string(f.triangles),
+                                              std::to_string(f.invalid),
+                                              num(f.sj_min, d),
+                                              num(f.sj_p01, d),
+                                              num(f.sj_mean, d),
+                                              num(f.eta_mean, d),
+                                              num(f.angle_min, csv ? 4 : 1),
+                                              num(f.angle_max, csv ? 4 : 1),
+                                              num(f.irregular_fraction, d),
+                                              num(f.seconds, csv ? 6 : 3),
+                                              num(f.peak_heap_mb, csv ? 4 : 1),
+                                              num(r.direct_ratio, 2)};
+    out.insert(out.end(), figures.begin(), figures.end());
+  } else {
+    out.resize(out.size() + 14);
+  }
+  // A CSV cell holds no comma or quote: the reason is written with semicolons and apostrophes.
+  std::string status = r.status;
+  if (csv) std::replace(status.begin(), status.end(), ',', ';');
+  if (csv) std::replace(status.begin(), status.end(), '"', '\'');
+  if (!csv) std::replace(status.begin(), status.end(), '|', '/');
+  out.push_back(status);
+  return out;
 }
 
 const std::vector<std::string> kHeader = {
-    "method",  "polygon",      "target_quads",  "size",      "elements",
-    "quads",   "triangles",    "invalid",       "sj_min",    "sj_p01",
-    "sj_mean", "eta_mean",     "angle_min",     "angle_max", "irregular_fraction",
-    "seconds", "peak_heap_mb", "direct_speedup"};
+    "method",  "polygon",      "target_quads",   "size",      "elements",
+    "quads",   "triangles",    "invalid",        "sj_min",    "sj_p01",
+    "sj_mean", "eta_mean",     "angle_min",      "angle_max", "irregular_fraction",
+    "seconds", "peak_heap_mb", "direct_speedup", "status"};
 
 void print(std::ostream& out, const std::vector<Row>& rows, bool csv) {
   if (csv) {
@@ -231,7 +328,12 @@ int run_bench(const BenchArgs& args) {
     throw geometry::InputError("--repeat: must be >= 1, got " + std::to_string(args.repeat));
   if (args.matching && args.methods.find("tri-merge") == std::string::npos && !args.methods.empty())
     throw geometry::InputError("--matching: applies to tri-merge, which --methods leaves out");
+  if (!(args.time_limit >= 0.0) || !std::isfinite(args.time_limit))
+    throw geometry::InputError("--time-limit: must be a number of seconds >= 0");
   const std::vector<std::string> methods = chosen_methods(args);
+  // Gmsh's one-time initialization happens here, outside every timed run (and before any
+  // child process of --time-limit, which then inherits it).
+  if (args.with_gmsh) (void)gmsh_version();
   const bool by_quads = !args.quads.empty();
   const std::vector<double> targets =
       by_quads ? parse_list(args.quads, "--quads") : parse_list(args.sizes, "--sizes");
@@ -254,32 +356,32 @@ int run_bench(const BenchArgs& args) {
       for (const std::string& method : methods) {
         if (tty)
           std::cerr << "\rquadra bench: " << name << " " << method << "...        " << std::flush;
-        Row row{method, name, by_quads ? target : std::nan(""), a, {}, 0.0, 0.0, std::nan("")};
-        std::vector<double> seconds;
-        mesh::MixedMesh last;
-        for (int k = 0; k < args.repeat; ++k) {
-          last = mesh::MixedMesh{};  // free the previous run's mesh first
-          const std::ptrdiff_t before = heap_live_bytes();
-          heap_reset_peak();
-          const auto start = std::chrono::steady_clock::now();
-          last = run_method(method, polygon, a, args.matching);
-          seconds.push_back(
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-          row.peak_heap_mb =
-              std::max(row.peak_heap_mb, double(heap_peak_bytes() - before) / 1048576.0);
-        }
-        row.seconds = median(seconds);
-        row.q = mesh::mixed_mesh_quality(last);
+        Row row{method, name, by_quads ? target : std::nan(""), a, {}, "ok", std::nan("")};
+        fs::path mesh_file;
         if (!args.write_meshes.empty()) {
           std::ostringstream file;
           file << name << "-" << (by_quads ? num(target, 0) : num(a, 6)) << "-" << method << ".msh";
-          mesh::write_msh(fs::path(args.write_meshes) / file.str(), last);
+          mesh_file = fs::path(args.write_meshes) / file.str();
         }
+        std::vector<double> seconds;
+        double peak_mb = 0.0;
+        for (int k = 0; k < args.repeat && row.status == "ok"; ++k) {
+          const bool last = k + 1 == args.repeat;
+          auto [f, status] =
+              run_guarded(method, polygon, a, args.matching, last, mesh_file, args.time_limit);
+          row.status = status;
+          seconds.push_back(f.seconds);
+          peak_mb = std::max(peak_mb, f.peak_heap_mb);
+          if (last) row.f = f;
+        }
+        row.f.seconds = median(seconds);
+        row.f.peak_heap_mb = peak_mb;
         rows.push_back(std::move(row));
       }
       for (std::size_t i = first; i < rows.size(); ++i)
         for (std::size_t j = first; j < rows.size(); ++j)
-          if (rows[j].method == "direct") rows[i].direct_ratio = rows[i].seconds / rows[j].seconds;
+          if (rows[j].method == "direct" && rows[i].status == "ok" && rows[j].status == "ok")
+            rows[i].direct_ratio = rows[i].f.seconds / rows[j].f.seconds;
     }
   }
   if (tty) std::cerr << "\r" << std::string(60, ' ') << "\r";
@@ -290,7 +392,16 @@ int run_bench(const BenchArgs& args) {
         args.output, [&](std::ostream& out) { print(out, rows, args.format == "csv"); });
     std::cout << args.output << ": " << rows.size() << " rows\n";
   }
-  return 0;
+  // A run stopped at --time-limit is a measurement (the method is that slow); a run that failed
+  // is not, and makes the exit status 1 once the table is out.
+  int failed = 0;
+  for (const Row& r : rows) {
+    if (r.status == "ok") continue;
+    std::cerr << "quadra bench: " << r.method << " on " << r.polygon << " at a = " << r.size << ": "
+              << r.status << "\n";
+    failed += r.status.starts_with("timeout") ? 0 : 1;
+  }
+  return failed ? 1 : 0;
 }
 
 }  // namespace
@@ -316,6 +427,9 @@ void add_bench_command(CLI::App& app, Action& action) {
                 "tri-merge by maximum-weight matching instead of greedily");
   cmd->add_option("--write-meshes", args->write_meshes,
                   "Write each method's last mesh as DIR/POLYGON-TARGET-METHOD.msh");
+  cmd->add_option("--time-limit", args->time_limit,
+                  "Run each method in a child process, stopped after SECONDS (its row says "
+                  "timeout; a crash costs its row only). Default 0: in this process, no limit");
   cmd->add_option("-o,--output", args->output, "Write the table here (default: stdout)");
   cmd->callback([args, quads, sizes, &action] {
     if (quads->count() == 0 && sizes->count() == 0)

@@ -108,6 +108,50 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
   }
 }
 
+TEST(BenchCommand, RunsInAChildProcessGiveTheSameFigures) {
+  const std::string base =
+      "bench --polygons '" + kStar + "' --sizes 0.08 --methods direct,tri-merge --format csv";
+  const auto here = run_quadra(base);
+  const auto forked = run_quadra(base + " --time-limit 600");
+  ASSERT_EQ(here.status, 0) << here.err;
+  ASSERT_EQ(forked.status, 0) << forked.err;
+  const auto a = parse_csv(here.out), b = parse_csv(forked.out);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].at("status"), "ok");
+    for (const auto& [key, cell] : a[i]) {
+      if (key == "seconds" || key == "peak_heap_mb" || key == "direct_speedup") continue;
+      EXPECT_EQ(b[i].at(key), cell) << key;
+    }
+    EXPECT_GT(std::stod(b[i].at("seconds")), 0.0);
+    EXPECT_GT(std::stod(b[i].at("peak_heap_mb")), 0.0);
+  }
+}
+
+TEST(BenchCommand, ARunOverTheTimeLimitCostsItsRowOnly) {
+  // About 3e6 quads take seconds: stopped at 0.2 s, the row says so and has no figures; the
+  // next method's row is complete and the exit status is 0 (a timeout is a measurement).
+  const std::string out = temp("timeout.csv"), dir = temp("timeout-meshes");
+  fs::remove_all(dir);
+  const auto r = run_quadra("bench --polygons '" + std::string(QUADRA_TEST_DATA_DIR) +
+                            "/lshape.poly.txt' --quads 3000000 --methods direct --time-limit 0.2 "
+                            "--format csv -o '" +
+                            out + "' --write-meshes '" + dir + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = parse_csv(slurp(out));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("status"), "timeout: stopped after 0.2 s (--time-limit)");
+  for (const char* key : {"elements", "quads", "sj_min", "seconds", "direct_speedup"})
+    EXPECT_EQ(rows[0].at(key), "") << key;
+  EXPECT_NE(r.err.find("direct on lshape"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(dir)) << "no mesh file of a stopped run";
+  const auto bad = run_quadra("bench --polygons '" + kStar + "' --sizes 0.1 --time-limit -1");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--time-limit: must be a number of seconds >= 0"), std::string::npos)
+      << bad.err;
+}
+
 TEST(BenchCommand, MarkdownTableByTargetQuads) {
   const auto r = run_quadra("bench --polygons '" + std::string(QUADRA_TEST_DATA_DIR) +
                             "/square.poly.txt' --quads 400 --methods direct,cgal-triangles");

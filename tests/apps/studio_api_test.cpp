@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "apps/isolated_call.hpp"
 
@@ -195,6 +197,31 @@ TEST(IsolatedCall, SurvivesACrash) {
       10);
   EXPECT_EQ(r.status, 500);
   EXPECT_NE(r.body.find("killed by signal"), std::string::npos) << r.body;
+}
+
+TEST(RunInChild, ReportsTheBytesATimeoutADeathAndAnEscapedException) {
+  auto c = run_in_child([] { return std::string("figures\0and more", 16); }, 10);
+  EXPECT_EQ(c.kind, ChildOutcome::Kind::finished);
+  EXPECT_EQ(c.payload, std::string("figures\0and more", 16));
+  c = run_in_child(
+      [] {
+        ::sleep(30);
+        return std::string("late");
+      },
+      0.3);
+  EXPECT_EQ(c.kind, ChildOutcome::Kind::timed_out);
+  EXPECT_EQ(c.payload, "");
+  c = run_in_child(
+      []() -> std::string {
+        ::raise(SIGSEGV);
+        return "never";
+      },
+      10);
+  EXPECT_EQ(c.kind, ChildOutcome::Kind::died);
+  EXPECT_EQ(c.how, "was killed by signal " + std::to_string(SIGSEGV));
+  c = run_in_child([]() -> std::string { throw std::runtime_error("boom"); }, 10);
+  EXPECT_EQ(c.kind, ChildOutcome::Kind::died);
+  EXPECT_EQ(c.how, "exited with status 1");
 }
 
 }  // namespace
