@@ -10,6 +10,13 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
+/// A chord that leaves a corner under kSharpAngle degrees adds kSharpTier to φ: it is taken only
+/// when no candidate without such a corner is valid. A bounded penalty does not do: ℓ = len/a
+/// grows as a shrinks, so at fine sizes a short chord at 10° beat the long one across a corridor
+/// (spiral at 1e5 quads: min scaled Jacobian 0.08, with the tier 0.72; docs/algorithms.md §2).
+constexpr double kSharpAngle = 30.0;
+constexpr double kSharpTier = 1000.0;
+
 /// Counter-clockwise angle from direction u to direction w, in degrees, in [0, 360).
 double ccw_angle_deg(double ux, double uy, double wx, double wy) {
   double ang = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * kDeg;
@@ -40,7 +47,8 @@ double angle_term(const Corner& ci, const Corner& cj) {
   const SplitAngles si = split_angles_deg(ci, cj.at);
   const SplitAngles sj = split_angles_deg(cj, ci.at);
   const double smallest = std::min({si.to_next, si.to_prev, sj.to_next, sj.to_prev});
-  return std::clamp((90.0 - smallest) / 90.0, 0.0, 1.0);
+  const double tier = smallest < kSharpAngle ? kSharpTier : 0.0;
+  return std::clamp((90.0 - smallest) / 90.0, 0.0, 1.0) + tier;
 }
 
 double length_term(double length, double a) { return length / a; }

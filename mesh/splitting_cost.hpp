@@ -30,8 +30,9 @@ struct SplitAngles {
 };
 [[nodiscard]] SplitAngles split_angles_deg(const Corner& c, Point2 q);
 
-/// φ ∈ [0, 1]: (90° − smallest of the four angles the chord ci.at–cj.at makes with the edges
-/// incident at both ends)₊ / 90°. Inputs: the corners at both chord ends.
+/// φ: (90° − smallest of the four angles the chord ci.at–cj.at makes with the edges incident at
+/// both ends)₊ / 90° ∈ [0, 1], plus 1000 when that angle is under 30° (such a chord loses to
+/// every chord without one). Inputs: the corners at both chord ends.
 [[nodiscard]] double angle_term(const Corner& ci, const Corner& cj);
 
 /// ℓ = chord length / a.

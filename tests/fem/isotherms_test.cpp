@@ -212,6 +212,12 @@ TEST(Isotherms, ValidOnTheDirectMeshersMeshWithAHole) {
   std::vector<double> node_levels;
   for (std::size_t i = 0; i < solution.temperature.size(); i += 10)
     node_levels.push_back(solution.temperature[i]);
+  // Levels an ulp apart (two nodes of equal temperature but for rounding) have crossings that
+  // round to the same points, so "never meet" cannot hold for them: keep one of each cluster.
+  std::sort(node_levels.begin(), node_levels.end());
+  node_levels.erase(std::unique(node_levels.begin(), node_levels.end(),
+                                [&](double x, double y) { return y - x <= 1e-9 * (*hi - *lo); }),
+                    node_levels.end());
   const Isotherms at_nodes = compute_isotherms(mesh, solution.temperature, node_levels);
   expect_valid_isotherms(mesh, solution.temperature, at_nodes);
 }
