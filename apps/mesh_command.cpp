@@ -40,6 +40,7 @@ struct MeshArgs {
   std::string weights;
   bool no_smooth = false;
   int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
+  int threads = 0;  ///< --threads N: threads of smoothing (0: all cores)
   std::string stats;
   bool color_quality = false;
   std::uint64_t max_elements = mesh::MeshOptions{}.max_elements;
@@ -206,6 +207,7 @@ int run_mesh(const MeshArgs& args) {
     throw geometry::InputError("--smooth-iterations: must be >= 0, got " +
                                std::to_string(args.smooth_iterations));
   options.smoothing_iterations = args.smooth_iterations;
+  options.threads = args.threads;
   options.max_elements = args.max_elements;
   options.time_limit = args.time_limit;
   options.max_memory = args.max_memory_mb << 20;
@@ -240,6 +242,9 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
   cmd->add_option("--smooth-iterations", args->smooth_iterations, "Smoothing sweeps (default 20)");
+  cmd->add_option("--threads", args->threads,
+                  "Threads of smoothing (default 0: all cores); the mesh is the same for any N")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--color-quality", args->color_quality,
                 "Pictures: colour quads by scaled Jacobian, with a legend");
   cmd->add_option("--stats", args->stats, "Write quality figures and timings as JSON");

@@ -143,6 +143,7 @@ int run_sweep(const SweepArgs& args) {
         mesh::MeshOptions o;
         o.size = args.size;
         o.weights = {r.weights[0], r.weights[1], r.weights[2], r.weights[3]};
+        o.threads = 1;  // the runs are the parallelism here: one thread each
         const auto start = std::chrono::steady_clock::now();
         const mesh::MeshResult m = mesh::mesh_polygon(*polygon_of[i], o);
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

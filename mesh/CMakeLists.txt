@@ -3,3 +3,6 @@ file(GLOB QUADRA_MESH_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(quadra_mesh STATIC ${QUADRA_MESH_SOURCES})
 target_link_libraries(quadra_mesh PUBLIC quadra_geometry PRIVATE CGAL::CGAL PkgConfig::CAIRO)
+# Threads: smoothing visits the nodes of one colour on several threads (mesh/smoothing.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(quadra_mesh PRIVATE Threads::Threads)

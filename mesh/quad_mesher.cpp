@@ -198,13 +198,16 @@ std::uint64_t available_memory_bytes() {
 
 namespace {
 
-/// The time limit must be a finite number >= 0.
+/// The time limit must be a finite number >= 0, the thread count >= 0.
 void check_time_limit(const MeshOptions& options) {
   if (!(options.time_limit >= 0.0) || !std::isfinite(options.time_limit)) {
     std::ostringstream msg;
     msg << "time limit " << options.time_limit << " s must be a finite number >= 0 (0: none)";
     throw geometry::InputError(msg.str());
   }
+  if (options.threads < 0)
+    throw geometry::InputError("threads " + std::to_string(options.threads) +
+                               " must be >= 0 (0: all cores)");
 }
 
 /// The pipeline up to the finished DCEL, under the caller's deadline.
@@ -220,7 +223,7 @@ Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, St
   stage(times, on_stage, observer, dcel, "fill_faces", [&] { fill_all_faces(dcel, options.size); });
   if (options.smooth)
     stage(times, on_stage, observer, dcel, "smooth",
-          [&] { smooth(dcel, options.smoothing_iterations); });
+          [&] { smooth(dcel, options.smoothing_iterations, options.threads); });
   return dcel;
 }
 

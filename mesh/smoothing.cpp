@@ -9,14 +9,21 @@
 // Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
 // if every incident quad stays strictly convex (exact orientation of all corners) and the
 // incident quads' minimum scaled Jacobian does not decrease (when it stays equal, their sum must
-// increase, so a sweep never cycles). Sweeps in node id order; stops early if nothing moved.
+// increase, so a sweep never cycles). Stops early if nothing moved.
+//
+// Order and threads. The interior nodes are coloured once, greedily in node id order, from the
+// topology only, so that no two nodes of one colour share a quad; a sweep visits colour after
+// colour, and the nodes of one colour on several threads (LoopPool). A visit reads only the
+// positions of the nodes of the node's quads and writes only the node's own, so the nodes of one
+// colour are independent: whatever the thread count or schedule, each computes what it would
+// one by one, and the mesh is bit for bit the same for 1, 2 or 16 threads.
 //
 // Speed and memory (docs/benchmarks.md). The link ring of an interior node (edge and diagonal
-// neighbours, counter-clockwise: 2 ids per incident quad) is built when the node is first
-// visited, into one flat array, and dropped again if all its quads are rectangles (it is rebuilt
-// should a neighbour move); the coordinates are copied into a flat array, written back at the
-// end. A node is re-visited only if it or a node of one of its incident quads moved since
-// its last visit: the outcome of smooth_node is a deterministic function of exactly those
+// neighbours, counter-clockwise: 2 ids per incident quad) is built by the colouring, into one
+// flat array, and dropped again if all its quads are rectangles (it is rebuilt, outside the
+// parallel part, should a neighbour move); the coordinates are copied into a flat array, written
+// back at the end. A node is re-visited only if it or a node of one of its incident quads moved
+// since its last visit: the outcome of smooth_node is a deterministic function of exactly those
 // positions, so a node whose neighbourhood did not change would not move again, and skipping it
 // gives bit for bit the result of full sweeps. A candidate is rejected at its first invalid
 // corner or first quad below the old minimum (the acceptance test needs both to fail), which is
@@ -26,8 +33,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
 #include <span>
+#include <thread>
 
 #include "mesh/deadline.hpp"
 #include "mesh/fill_plan.hpp"
@@ -81,9 +94,113 @@ struct LocalQuality {
   double sum_sj = 0.0;
 };
 
+/// The parts of the quads around the node being smoothed that do not depend on its position:
+/// scaled Jacobian of the far corner B, inverse lengths of the edges A-B and B-C.
+struct FixedPart {
+  double sj_b;
+  double inv_ab, inv_bc;
+};
+
+/// Scratch vectors of one thread's node visits (prepare / local_quality, angle_target).
+struct Scratch {
+  std::vector<FixedPart> fixed;  // per incident quad: the parts not depending on the node
+  std::vector<Point2> link;      // link ring coordinates
+  std::vector<Point2> unit;      // unit link edges
+};
+
+/// Worker threads for loops whose iterations are independent: run(n, f) calls f(begin, end,
+/// slot) on chunks of [0, n), slot 0 being the calling thread, which takes chunks too. The
+/// caller waits only for the chunks a worker has claimed, never for a worker that has not woken
+/// yet: on a loaded machine (more runnable threads than cores) a fork-join barrier would wait a
+/// scheduler time slice (milliseconds) for each sleeping worker, at every colour of every sweep.
+class LoopPool {
+ public:
+  using Body = std::function<void(std::size_t, std::size_t, std::size_t)>;
+
+  explicit LoopPool(int threads) {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(std::size_t(t)); });
+  }
+  LoopPool(const LoopPool&) = delete;
+  LoopPool& operator=(const LoopPool&) = delete;
+  ~LoopPool() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& w : workers_) w.join();
+  }
+
+  /// Threads including the caller.
+  [[nodiscard]] std::size_t size() const { return workers_.size() + 1; }
+
+  /// f on all of [0, n), in chunks of `chunk`, on the caller and whichever workers are free.
+  void run(std::size_t n, std::size_t chunk, const Body& f) {
+    if (n == 0) return;
+    Job job;
+    {
+      const std::lock_guard lock(mutex_);
+      job_ = {&f, n, chunk, job_.generation + 1};
+      job = job_;
+      done_.store(0, std::memory_order_relaxed);
+      ticket_.store(job.generation << 32, std::memory_order_release);
+    }
+    wake_.notify_all();
+    take_chunks(job, 0);
+    for (std::size_t d; (d = done_.load(std::memory_order_acquire)) != n;) done_.wait(d);
+  }
+
+ private:
+  /// One run: the loop body, its size and chunk, its number (the high half of ticket_).
+  struct Job {
+    const Body* body = nullptr;
+    std::size_t n = 0, chunk = 1;
+    std::uint64_t generation = 0;
+  };
+
+  /// Claims chunks of `job` until none is left; the claim is one compare-exchange of
+  /// (generation, next index), so a worker still holding an older job claims nothing. (Node
+  /// ids are 32-bit, so the index never reaches the generation bits.)
+  void take_chunks(const Job& job, std::size_t slot) {
+    for (;;) {
+      std::uint64_t t = ticket_.load(std::memory_order_acquire);
+      std::size_t begin;
+      do {
+        begin = std::size_t(t & 0xffffffffu);
+        if ((t >> 32) != job.generation || begin >= job.n) return;
+      } while (!ticket_.compare_exchange_weak(t, t + job.chunk, std::memory_order_acq_rel));
+      const std::size_t end = std::min(begin + job.chunk, job.n);
+      (*job.body)(begin, end, slot);
+      if (done_.fetch_add(end - begin, std::memory_order_acq_rel) + (end - begin) == job.n)
+        done_.notify_one();
+    }
+  }
+
+  void work(std::size_t slot) {
+    Job job;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || job_.generation != job.generation; });
+        if (stop_) return;
+        job = job_;
+      }
+      take_chunks(job, slot);
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;  // guards job_ and stop_
+  std::condition_variable wake_;
+  bool stop_ = false;
+  Job job_;                               // the latest run
+  std::atomic<std::uint64_t> ticket_{0};  // (generation << 32) | next unclaimed index
+  std::atomic<std::size_t> done_{0};      // iterations of the current job finished
+};
+
 class Smoother {
  public:
-  explicit Smoother(Dcel& dcel) : dcel_(dcel) {
+  Smoother(Dcel& dcel, int threads) : dcel_(dcel), threads_(resolve_threads(threads)) {
     const std::uint32_t cap = dcel.node_capacity();
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
@@ -91,27 +208,35 @@ class Smoother {
     // Reserved once at the most the rings can take (a count and 2 ids per outgoing half-edge):
     // no regrowth; what is not written is not touched (peak memory).
     links_.reserve(std::size_t(cap) + 2 * std::size_t(dcel.halfedge_capacity()));
-    dirty_.assign(cap, 1);
+    dirty_.assign(cap, 0);
+    scratch_.resize(1);
+    colour_nodes();
   }
 
   void run(int iterations) {
     const std::uint32_t cap = std::uint32_t(pos_.size());
+    // Workers only if some colour is big enough to be shared (see kMinParallel).
+    std::optional<LoopPool> pool;
+    std::size_t largest = 0;
+    for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c)
+      largest = std::max<std::size_t>(largest, colour_begin_[c + 1] - colour_begin_[c]);
+    if (threads_ > 1 && largest >= kMinParallel) pool.emplace(threads_);
+    scratch_.resize(pool ? pool->size() : 1);
     for (int it = 0; it < iterations; ++it) {
       check_deadline("smooth");
       bool moved = false;
-      for (std::uint32_t n = 0; n < cap; ++n) {
-        if (!dirty_[n]) continue;
-        dirty_[n] = 0;
-        if (!build_link(n)) continue;  // not an interior node
-        const Visit v = smooth_node(n);
-        if (v == Visit::kMoved) {
-          moved = true;
-          dirty_[n] = 1;
-          const Fan ws = fan(n);
-          for (std::size_t k = 0; k < 2 * ws.size(); ++k) dirty_[ws.link[k]] = 1;
-        } else if (v == Visit::kRectangles) {
-          drop_last_link(n);
+      for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c) {
+        // Sequential part: who is due, and the rings not built yet (links_ only grows here).
+        work_.clear();
+        for (std::uint32_t k = colour_begin_[c]; k < colour_begin_[c + 1]; ++k) {
+          const std::uint32_t n = order_[k];
+          if (!dirty_[n]) continue;
+          dirty_[n] = 0;
+          build_link(n);
+          work_.push_back(n);
         }
+        const bool last = c + 2 == colour_begin_.size();
+        if (visit(work_, last && serial_tail_ ? nullptr : pool ? &*pool : nullptr)) moved = true;
       }
       if (!moved) break;
     }
@@ -122,10 +247,91 @@ class Smoother {
  private:
   /// link_start_ values besides a position in links_: not yet built (or dropped), not interior.
   static constexpr std::uint32_t kUnbuilt = 0xfffffffeu, kNotInterior = 0xffffffffu;
+  /// Colours are bytes; a node whose neighbours already use all of 0..kMaxColour-1 (valence
+  /// >= 127, never seen) goes to the class kMaxColour, whose nodes are smoothed one by one.
+  static constexpr std::uint8_t kMaxColour = 254, kNoColour = 255;
+  /// Fewer due nodes than this are smoothed on the calling thread: waking the others would cost
+  /// more than the visits (the result is the same either way).
+  static constexpr std::size_t kMinParallel = 256;
+  /// Nodes per claim of a parallel visit: claims stay rare, and the end of a colour waits for
+  /// at most one chunk per thread.
+  static constexpr std::size_t kChunk = 64;
+
+  static int resolve_threads(int threads) {
+    if (threads > 0) return threads;
+    return int(std::max(1u, std::thread::hardware_concurrency()));
+  }
+
+  /// Greedy colouring in node id order of the interior nodes, from the topology only: a node
+  /// takes the smallest colour no node of its incident quads has. The nodes of one colour then
+  /// share no quad, and a node's visit reads only the positions of the nodes of its quads and
+  /// writes only its own, so they can be smoothed in any order, or at once, with one result.
+  /// Also builds the rings, and drops again those of nodes whose quads are all rectangles
+  /// (their first visit would leave them where they are): a structured grid stores no rings.
+  void colour_nodes() {
+    const std::uint32_t cap = std::uint32_t(pos_.size());
+    std::vector<std::uint8_t> colour(cap, kNoColour);
+    std::vector<std::uint32_t> count(kMaxColour + 1, 0);
+    std::vector<std::uint8_t> taken;
+    for (std::uint32_t n = 0; n < cap; ++n) {
+      if (!build_link(n)) continue;
+      const Fan ws = fan(n);
+      taken.assign(std::min<std::size_t>(2 * ws.size() + 1, kMaxColour), 0);
+      for (std::size_t k = 0; k < 2 * ws.size(); ++k) {
+        const std::uint8_t c = colour[ws.link[k]];
+        if (c < taken.size()) taken[c] = 1;
+      }
+      const auto free = std::find(taken.begin(), taken.end(), std::uint8_t{0});
+      colour[n] = std::uint8_t(free - taken.begin());  // kMaxColour if all taken
+      ++count[colour[n]];
+      if (rectangles(n, ws, scratch_[0])) {
+        drop_last_link(n);
+      } else {
+        dirty_[n] = 1;
+      }
+    }
+    while (!count.empty() && count.back() == 0) count.pop_back();
+    colour_begin_.assign(count.size() + 1, 0);
+    for (std::size_t c = 0; c < count.size(); ++c)
+      colour_begin_[c + 1] = colour_begin_[c] + count[c];
+    serial_tail_ = count.size() == std::size_t(kMaxColour) + 1;
+    order_.resize(colour_begin_.back());
+    std::vector<std::uint32_t> next(colour_begin_.begin(), colour_begin_.end() - 1);
+    for (std::uint32_t n = 0; n < cap; ++n)
+      if (colour[n] != kNoColour) order_[next[colour[n]]++] = n;
+  }
+
+  /// Visits the due nodes of one colour (on the pool's threads if given and worth it); true
+  /// if one moved. Dirty flags set here concern nodes of other colours (and the visited node
+  /// itself), so they are read only after this returns; several threads may set one flag, hence
+  /// the atomic stores.
+  bool visit(const std::vector<std::uint32_t>& work, LoopPool* pool) {
+    std::atomic<bool> moved{false};
+    const LoopPool::Body body = [&](std::size_t begin, std::size_t end, std::size_t slot) {
+      bool any = false;
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t n = work[i];
+        if (smooth_node(n, scratch_[slot]) != Visit::kMoved) continue;
+        any = true;
+        mark_dirty(n);
+        const Fan ws = fan(n);
+        for (std::size_t k = 0; k < 2 * ws.size(); ++k) mark_dirty(ws.link[k]);
+      }
+      if (any) moved.store(true, std::memory_order_relaxed);
+    };
+    if (pool && work.size() >= kMinParallel)
+      pool->run(work.size(), kChunk, body);
+    else
+      body(0, work.size(), 0);
+    return moved.load(std::memory_order_relaxed);
+  }
+
+  void mark_dirty(std::uint32_t n) {
+    std::atomic_ref<std::uint8_t>(dirty_[n]).store(1, std::memory_order_relaxed);
+  }
 
   /// Makes sure node n's link ring is in links_ (appended on first need); false if n is not an
-  /// interior node. Rings are built lazily, in visit order, so a node whose quads are all
-  /// rectangles, and stay so, never stores one (a structured grid of 1e6 quads: 32 MB less).
+  /// interior node. Called only outside the parallel visits.
   bool build_link(std::uint32_t n) {
     if (link_start_[n] != kUnbuilt) return link_start_[n] != kNotInterior;
     const NodeId id{n};
@@ -142,11 +348,9 @@ class Smoother {
     return true;
   }
 
-  /// Forgets node n's ring if it is the last one built (it is rebuilt if n is visited again).
+  /// Forgets node n's ring, the last one built (it is rebuilt if n is due again).
   void drop_last_link(std::uint32_t n) {
-    const std::size_t start = link_start_[n];
-    if (start + 1 + 2 * std::size_t(links_[start]) != links_.size()) return;
-    links_.resize(start);
+    links_.resize(link_start_[n]);
     link_start_[n] = kUnbuilt;
   }
 
@@ -166,17 +370,10 @@ class Smoother {
     return detail::exact_orientation_cgal(prev, corner, next) > 0;
   }
 
-  /// The parts of the quads around the node being smoothed that do not depend on its position:
-  /// scaled Jacobian of the far corner B, inverse lengths of the edges A-B and B-C.
-  struct FixedPart {
-    double sj_b;
-    double inv_ab, inv_bc;
-  };
-
-  /// Fills fixed_ for the wedges ws; false if a far corner is not a strict left turn (then no
+  /// Fills s.fixed for the wedges ws; false if a far corner is not a strict left turn (then no
   /// position of the node makes its quads valid).
-  bool prepare(const Fan& ws) {
-    fixed_.clear();
+  bool prepare(const Fan& ws, Scratch& s) const {
+    s.fixed.clear();
     for (std::size_t j = 0; j < ws.size(); ++j) {
       const Point2 &a = pos_[ws.a(j)], &b = pos_[ws.b(j)], &c = pos_[ws.c(j)];
       const double ax = c.x - b.x, ay = c.y - b.y, bx = a.x - b.x, by = a.y - b.y;
@@ -184,19 +381,20 @@ class Smoother {
       if (!left_turn(left, right, a, b, c)) return false;  // also: A != B and B != C
       const double inv_bc = 1.0 / std::sqrt(ax * ax + ay * ay);
       const double inv_ab = 1.0 / std::sqrt(bx * bx + by * by);
-      fixed_.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc});
+      s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc});
     }
     return true;
   }
 
-  /// Quality of the quads around a node placed at p (prepare(ws) done). Each quad must be
+  /// Quality of the quads around a node placed at p (prepare(ws, s) done). Each quad must be
   /// strictly convex by exact orientation of its corners; its scaled Jacobian is computed
   /// from the corner cross products and inverse edge lengths (each edge P-A once). With
   /// reject_below set, stops (returning an invalid result) at the first non-convex quad or the
   /// first quad whose scaled Jacobian is below that bound: such a candidate fails the
   /// acceptance test either way. One pass over the quads, so a rejected candidate skips the
   /// corner tests of the quads after the first bad one.
-  LocalQuality local_quality(const Point2& p, const Fan& ws, double reject_below = -INFINITY) {
+  LocalQuality local_quality(const Point2& p, const Fan& ws, const Scratch& s,
+                             double reject_below = -INFINITY) const {
     LocalQuality q;
     constexpr LocalQuality kInvalid{false, -2.0, 0.0};
     const std::size_t nw = ws.size();
@@ -221,7 +419,7 @@ class Smoother {
       const double cpx = p.x - c.x, cpy = p.y - c.y, cbx = b.x - c.x, cby = b.y - c.y;
       const double cl = cpx * cby, cr = cpy * cbx;
       if (!left_turn(cl, cr, b, c, p)) return kInvalid;
-      const FixedPart& fx = fixed_[j];
+      const FixedPart& fx = s.fixed[j];
       const double rc = j + 1 == nw ? r0 : inv_len(j + 1);  // C_j is A_{j+1}
       const double sj_p = (pl - pr) * ra * rc;
       const double sj_a = (al - ar) * fx.inv_ab * ra;
@@ -240,20 +438,22 @@ class Smoother {
   /// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
   /// one (flipped if P lies outside that angle, as the rotation by half the angle difference
   /// would put it).
-  Point2 angle_target(const Point2& p, const Fan& ws) {
-    link_.clear();
-    for (std::size_t j = 0; j < 2 * ws.size(); ++j) link_.push_back(pos_[ws.link[j]]);
-    const std::size_t n = link_.size();
-    unit_.resize(n);
+  Point2 angle_target(const Point2& p, const Fan& ws, Scratch& s) const {
+    std::vector<Point2>& link = s.link;
+    std::vector<Point2>& unit = s.unit;
+    link.clear();
+    for (std::size_t j = 0; j < 2 * ws.size(); ++j) link.push_back(pos_[ws.link[j]]);
+    const std::size_t n = link.size();
+    unit.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const Point2 &v = link_[i], &vp = link_[i + 1 == n ? 0 : i + 1];
+      const Point2 &v = link[i], &vp = link[i + 1 == n ? 0 : i + 1];
       const double ex = vp.x - v.x, ey = vp.y - v.y, l = std::sqrt(ex * ex + ey * ey);
-      unit_[i] = {ex / l, ey / l};
+      unit[i] = {ex / l, ey / l};
     }
     Point2 t{0.0, 0.0};
     for (std::size_t i = 0; i < n; ++i) {
-      const Point2& v = link_[i];
-      const Point2 ep = unit_[i], em_in = unit_[i == 0 ? n - 1 : i - 1];
+      const Point2& v = link[i];
+      const Point2 ep = unit[i], em_in = unit[i == 0 ? n - 1 : i - 1];
       const Point2 em{-em_in.x, -em_in.y};  // towards the previous link vertex
       const double ux = p.x - v.x, uy = p.y - v.y;
       const double cr = ep.x * em.y - ep.y * em.x, dt = ep.x * em.x + ep.y * em.y;
@@ -300,14 +500,14 @@ class Smoother {
   }
 
   /// Ascent direction of the objective by central differences, scaled to the local edge length.
-  Point2 ascent_target(const Point2& p, const Fan& ws) {
+  Point2 ascent_target(const Point2& p, const Fan& ws, const Scratch& s) const {
     double len = 0.0;
     for (std::size_t j = 0; j < ws.size(); ++j)
       len += std::hypot(pos_[ws.a(j)].x - p.x, pos_[ws.a(j)].y - p.y);
     len /= double(ws.size());
     const double h = 1e-4 * len;
     auto f = [&](double dx, double dy) {
-      return objective(local_quality({p.x + dx, p.y + dy}, ws), ws.size());
+      return objective(local_quality({p.x + dx, p.y + dy}, ws, s), ws.size());
     };
     const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
     if (!(g > 0.0)) return p;
@@ -316,30 +516,38 @@ class Smoother {
 
   enum class Visit { kMoved, kStayed, kRectangles };
 
+  /// Every incident quad already has scaled Jacobian 1 (a rectangle): nothing can improve, so
+  /// the candidates are skipped (structured grids of orthogonal polygons cost nothing here).
+  /// (To the rounding of the products of inverse lengths: 1 − 1e-14.)
+  static bool all_one(const LocalQuality& q) { return q.valid && q.min_sj >= 1.0 - 1e-14; }
+
+  /// Whether a visit of node n, at its current position, would find only rectangles.
+  bool rectangles(std::uint32_t n, const Fan& ws, Scratch& s) const {
+    return prepare(ws, s) && all_one(local_quality(pos_[n], ws, s));
+  }
+
   /// Tries the candidates for one node and says whether it moved. Candidates: the angle-based
   /// and Laplacian targets, then an ascent step, each with backtracking (1, 1/2, 1/4, 1/8).
-  Visit smooth_node(std::uint32_t n) {
+  /// Visits node n: reads the positions of the nodes of its quads, writes only pos_[n].
+  Visit smooth_node(std::uint32_t n, Scratch& s) {
     const Fan ws = fan(n);
     const Point2 p = pos_[n];
-    if (!prepare(ws)) return Visit::kStayed;  // every candidate would be invalid
-    const LocalQuality old = local_quality(p, ws);
-    // Every incident quad already has scaled Jacobian 1 (a rectangle): nothing can improve, so
-    // skip the candidates (structured grids of orthogonal polygons cost nothing here).
-    // (To the rounding of the products of inverse lengths: 1 − 1e-14.)
-    if (old.valid && old.min_sj >= 1.0 - 1e-14) return Visit::kRectangles;
+    if (!prepare(ws, s)) return Visit::kStayed;  // every candidate would be invalid
+    const LocalQuality old = local_quality(p, ws, s);
+    if (all_one(old)) return Visit::kRectangles;
     auto try_towards = [&](const Point2& target) {
       for (double t : {1.0, 0.5, 0.25, 0.125}) {
         const Point2 cand = towards(p, target, t);
         if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
-        if (better(local_quality(cand, ws, old.valid ? old.min_sj : -INFINITY), old)) {
+        if (better(local_quality(cand, ws, s, old.valid ? old.min_sj : -INFINITY), old)) {
           pos_[n] = cand;
           return true;
         }
       }
       return false;
     };
-    if (try_towards(angle_target(p, ws)) || try_towards(laplacian_target(ws)) ||
-        try_towards(ascent_target(p, ws)))
+    if (try_towards(angle_target(p, ws, s)) || try_towards(laplacian_target(ws)) ||
+        try_towards(ascent_target(p, ws, s)))
       return Visit::kMoved;
     return Visit::kStayed;
   }
@@ -349,16 +557,19 @@ class Smoother {
   std::vector<std::uint32_t> link_start_;  // node n's ring in links_, or kUnbuilt / kNotInterior
   std::vector<std::uint32_t> links_;       // rings as they are built: quad count, then the ids
   std::vector<std::uint8_t> dirty_;        // re-visit: its neighbourhood moved since its last visit
-  std::vector<FixedPart> fixed_;           // scratch of prepare / local_quality
-  std::vector<Point2> link_;               // scratch of angle_target: link ring coordinates
-  std::vector<Point2> unit_;               // scratch of angle_target: unit link edges
+  std::vector<std::uint32_t> order_;       // interior nodes by colour, in id order within one
+  std::vector<std::uint32_t> colour_begin_;  // colour c's nodes: order_[colour_begin_[c], [c+1])
+  bool serial_tail_ = false;                 // the last colour is kMaxColour (visited serially)
+  std::vector<std::uint32_t> work_;          // the due nodes of the colour being visited
+  std::vector<Scratch> scratch_;             // per thread slot of the pool (0: the caller)
+  int threads_;                              // threads of a parallel visit
 };
 
 }  // namespace
 
-void smooth(Dcel& dcel, int iterations) {
+void smooth(Dcel& dcel, int iterations, int threads) {
   if (iterations <= 0) return;
-  Smoother(dcel).run(iterations);
+  Smoother(dcel, threads).run(iterations);
 }
 
 }  // namespace quadra::mesh
