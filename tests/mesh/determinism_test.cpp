@@ -7,8 +7,10 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
+#include "geometry/input_error.hpp"
 #include "geometry/polygon_io.hpp"
 #include "mesh/io/msh_writer.hpp"
 #include "mesh/quad_mesher.hpp"
@@ -72,6 +74,40 @@ TEST(Determinism, SameMeshAcrossRunsAndThreads) {
     expect_identical(
         reference[t % std::size(kJobs)], parallel[t],
         std::string(kJobs[t % std::size(kJobs)].polygon) + " thread " + std::to_string(t));
+}
+
+// Smoothing visits one colour's nodes on several threads (mesh/smoothing.cpp): the mesh must
+// not depend on how many. Sizes give 7e3-1.2e4 quads, so colours are big enough to be shared.
+TEST(Determinism, SameMeshForAnyThreadCount) {
+  const std::pair<std::string, double> inputs[] = {
+      {std::string(QUADRA_TEST_DATA_DIR) + "/iceland.poly.txt", 0.006},
+      {std::string(QUADRA_TEST_DATA_DIR) + "/spiral.poly.txt", 0.0053},
+      {std::string(QUADRA_TEST_SOURCE_DIR) + "/data/good/two_holes.poly.txt", 0.04}};
+  for (const auto& [path, size] : inputs) {
+    const geometry::Polygon polygon = geometry::load_polygon(path);
+    std::vector<QuadMesh> meshes;
+    for (int threads : {1, 2, 3}) {
+      MeshOptions opt;
+      opt.size = size;
+      opt.threads = threads;
+      meshes.push_back(mesh_polygon(polygon, opt).mesh);
+    }
+    ASSERT_GT(meshes[0].quads.size(), 5000u) << path;
+    for (std::size_t k = 1; k < meshes.size(); ++k) {
+      expect_identical(meshes[0], meshes[k], path + " threads " + std::to_string(k + 1));
+      EXPECT_EQ(msh_bytes(meshes[0], "t1"), msh_bytes(meshes[k], "tn")) << path;
+    }
+  }
+}
+
+TEST(Determinism, NegativeThreadCountIsRefused) {
+  MeshOptions opt;
+  opt.size = 0.05;
+  opt.threads = -1;
+  EXPECT_THROW(
+      mesh_polygon(geometry::load_polygon(std::string(QUADRA_TEST_DATA_DIR) + "/square.poly.txt"),
+                   opt),
+      geometry::InputError);
 }
 
 }  // namespace

@@ -138,6 +138,31 @@ TEST(Smoothing, DeterministicAndBoundaryFixed) {
   expect_valid_quad_mesh(a, ring);
 }
 
+// One colour's nodes are smoothed on several threads: the same points for 1, 2 and 3 threads,
+// and each still never lowers validity (all quads strictly convex, worst quality not lower).
+// 40 x 40 cells: each colour has hundreds of nodes, enough to be shared between threads.
+TEST(Smoothing, SameResultForAnyThreadCountAndStillValid) {
+  const auto ring = square_ring(40);
+  Dcel start = filled(ring);
+  perturb(start, ring.size(), 0.004, 11);
+  ASSERT_TRUE(all_convex(start));
+  const auto [min0, mean0] = quality(start);
+  std::vector<Dcel> out;
+  for (int threads : {1, 2, 3}) {
+    Dcel d = start;
+    smooth(d, 20, threads);
+    expect_valid_quad_mesh(d, ring);
+    EXPECT_TRUE(all_convex(d)) << threads << " threads";
+    const auto [min1, mean1] = quality(d);
+    EXPECT_GE(min1, min0) << threads << " threads";
+    EXPECT_GT(mean1, mean0) << threads << " threads";
+    out.push_back(std::move(d));
+  }
+  for (std::size_t k = 1; k < out.size(); ++k)
+    for (std::uint32_t i = 0; i < start.node_capacity(); ++i)
+      ASSERT_EQ(out[0].point(NodeId{i}), out[k].point(NodeId{i})) << k + 1 << " threads";
+}
+
 TEST(Smoothing, ZeroIterationsIsNoOp) {
   const auto ring = square_ring(4);
   Dcel d = filled(ring);
