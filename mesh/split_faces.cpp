@@ -32,6 +32,7 @@ constexpr std::uint32_t kLargeYFace = 150;  // Y splitter: faces this large judg
 constexpr double kLargeYMinRatio = 0.65;  // ... and their spokes at least this fraction of count·a
 constexpr double kPeelSkewDeg = 30.0;  // peel chords: patch angles at its ends within 90° ± this
 constexpr double kPeelRatio = 1.2;     // peel chords: m·a and the chord length within this factor
+constexpr double kSkewDeg = 75.0;      // a patch with two opposite corners below this is split
 
 /// A diagonal splitter: chord from node i to node j with m segments, and its cost.
 struct Candidate {
@@ -399,6 +400,23 @@ std::array<FaceId, 3> apply_y(Dcel& dcel, FaceId f, const FaceShape& s, const YS
 
 }  // namespace
 
+/// A structured patch whose two opposite corners are both sharper than kSkewDeg: its grid would
+/// be rhombi of that angle throughout (an acute tip filled by one patch: star5's tips were 36°
+/// rhombi from the tip to the centre), so it is split further, which confines the sharp angle to
+/// the quads at the tip.
+bool skewed_patch(const Dcel& dcel, FaceId f) {
+  const std::vector<Point2> ring = face_points(dcel, f);
+  const auto c = structured_corners(ring);
+  if (!c) return false;
+  const std::size_t n = ring.size();
+  std::array<double, 4> ang{};
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t i = (*c)[k];
+    ang[k] = angle_between(sub(ring[(i + 1) % n], ring[i]), sub(ring[(i + n - 1) % n], ring[i]));
+  }
+  return (ang[0] < kSkewDeg && ang[2] < kSkewDeg) || (ang[1] < kSkewDeg && ang[3] < kSkewDeg);
+}
+
 void split_faces(Dcel& dcel, const MeshOptions& options) {
   std::vector<FaceId> work;
   for (std::uint32_t k = 0; k < dcel.face_capacity(); ++k)
@@ -409,7 +427,8 @@ void split_faces(Dcel& dcel, const MeshOptions& options) {
     if ((step & 63) == 0) check_deadline("split_faces");
     const FaceId f = work.back();
     work.pop_back();
-    if (dcel.face_size(f) <= kTemplateLimit || is_structured_patch(dcel, f)) continue;
+    if (dcel.face_size(f) <= kTemplateLimit) continue;
+    if (is_structured_patch(dcel, f) && !skewed_patch(dcel, f)) continue;
     const FaceShape s = face_shape(dcel, f);
     if (const auto y = y_splitter(s, options.size)) {
       for (FaceId g : apply_y(dcel, f, s, *y)) work.push_back(g);
