@@ -55,6 +55,7 @@ struct BenchArgs {
   std::string write_meshes;
   std::string output;
   double time_limit = 0.0;  ///< > 0: each run in a child process, stopped after this many seconds
+  int threads = 0;          ///< the direct mesher's smoothing threads (0: all cores)
 };
 
 /// A run's figures for the table: plain numbers, so that a run in a child process (--time-limit)
@@ -149,10 +150,12 @@ mesh::MixedMesh as_mixed(mesh::QuadMesh&& q) {
 
 /// Runs one method once: the mesh in memory (reading and writing files excluded).
 mesh::MixedMesh run_method(const std::string& method, const geometry::Polygon& polygon, double a,
-                           bool matching) {
+                           const BenchArgs& args) {
+  const bool matching = args.matching;
   if (method == "direct") {
     mesh::MeshOptions o;
     o.size = a;
+    o.threads = args.threads;
     return as_mixed(mesh::mesh_polygon(polygon, o).mesh);
   }
   mesh::TriangleMeshOptions t;
@@ -188,11 +191,11 @@ Figures figures_of(const mesh::MixedMesh& m) {
 /// One run of a method: its seconds and peak heap, and, when last is set, the quality figures
 /// and (if mesh_file is not empty) the mesh written there.
 Figures run_once(const std::string& method, const geometry::Polygon& polygon, double a,
-                 bool matching, bool last, const fs::path& mesh_file) {
+                 const BenchArgs& args, bool last, const fs::path& mesh_file) {
   const std::ptrdiff_t before = heap_live_bytes();
   heap_reset_peak();
   const auto start = std::chrono::steady_clock::now();
-  const mesh::MixedMesh m = run_method(method, polygon, a, matching);
+  const mesh::MixedMesh m = run_method(method, polygon, a, args);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double peak_mb = double(heap_peak_bytes() - before) / 1048576.0;
@@ -203,16 +206,17 @@ Figures run_once(const std::string& method, const geometry::Polygon& polygon, do
   return f;
 }
 
-/// run_once, its failure caught: in this process, or with time_limit > 0 in a child process
-/// killed after time_limit wall seconds (a hung or crashing mesher then costs one row, not the
+/// run_once, its failure caught: in this process, or with --time-limit > 0 in a child process
+/// killed after that many wall seconds (a hung or crashing mesher then costs one row, not the
 /// table). Returns the figures, or the reason there are none.
 std::pair<Figures, std::string> run_guarded(const std::string& method,
                                             const geometry::Polygon& polygon, double a,
-                                            bool matching, bool last, const fs::path& mesh_file,
-                                            double time_limit) {
+                                            const BenchArgs& args, bool last,
+                                            const fs::path& mesh_file) {
+  const double time_limit = args.time_limit;
   if (time_limit <= 0.0) {
     try {
-      return {run_once(method, polygon, a, matching, last, mesh_file), "ok"};
+      return {run_once(method, polygon, a, args, last, mesh_file), "ok"};
     } catch (const std::exception& e) {
       return {Figures{}, std::string("error: ") + e.what()};
     }
@@ -220,7 +224,7 @@ std::pair<Figures, std::string> run_guarded(const std::string& method,
   const ChildOutcome c = run_in_child(
       [&] {
         try {
-          const Figures f = run_once(method, polygon, a, matching, last, mesh_file);
+          const Figures f = run_once(method, polygon, a, args, last, mesh_file);
           return "F" + std::string(reinterpret_cast<const char*>(&f), sizeof f);
         } catch (const std::exception& e) {
           return "E" + std::string(e.what());
@@ -328,6 +332,9 @@ int run_bench(const BenchArgs& args) {
     throw geometry::InputError("--repeat: must be >= 1, got " + std::to_string(args.repeat));
   if (args.matching && args.methods.find("tri-merge") == std::string::npos && !args.methods.empty())
     throw geometry::InputError("--matching: applies to tri-merge, which --methods leaves out");
+  if (args.threads < 0)
+    throw geometry::InputError("--threads: must be >= 0 (0: all cores), got " +
+                               std::to_string(args.threads));
   if (!(args.time_limit >= 0.0) || !std::isfinite(args.time_limit))
     throw geometry::InputError("--time-limit: must be a number of seconds >= 0");
   const std::vector<std::string> methods = chosen_methods(args);
@@ -367,8 +374,7 @@ int run_bench(const BenchArgs& args) {
         double peak_mb = 0.0;
         for (int k = 0; k < args.repeat && row.status == "ok"; ++k) {
           const bool last = k + 1 == args.repeat;
-          auto [f, status] =
-              run_guarded(method, polygon, a, args.matching, last, mesh_file, args.time_limit);
+          auto [f, status] = run_guarded(method, polygon, a, args, last, mesh_file);
           row.status = status;
           seconds.push_back(f.seconds);
           peak_mb = std::max(peak_mb, f.peak_heap_mb);
@@ -430,6 +436,8 @@ void add_bench_command(CLI::App& app, Action& action) {
   cmd->add_option("--time-limit", args->time_limit,
                   "Run each method in a child process, stopped after SECONDS (its row says "
                   "timeout; a crash costs its row only). Default 0: in this process, no limit");
+  cmd->add_option("--threads", args->threads,
+                  "Smoothing threads of the direct mesher (default 0: all cores; Gmsh runs on 1)");
   cmd->add_option("-o,--output", args->output, "Write the table here (default: stdout)");
   cmd->callback([args, quads, sizes, &action] {
     if (quads->count() == 0 && sizes->count() == 0)

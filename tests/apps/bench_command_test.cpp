@@ -108,11 +108,11 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
   }
 }
 
-TEST(BenchCommand, RunsInAChildProcessGiveTheSameFigures) {
+TEST(BenchCommand, RunsInAChildProcessOnOneThreadGiveTheSameFigures) {
   const std::string base =
       "bench --polygons '" + kStar + "' --sizes 0.08 --methods direct,tri-merge --format csv";
   const auto here = run_quadra(base);
-  const auto forked = run_quadra(base + " --time-limit 600");
+  const auto forked = run_quadra(base + " --time-limit 600 --threads 1");
   ASSERT_EQ(here.status, 0) << here.err;
   ASSERT_EQ(forked.status, 0) << forked.err;
   const auto a = parse_csv(here.out), b = parse_csv(forked.out);
@@ -150,6 +150,10 @@ TEST(BenchCommand, ARunOverTheTimeLimitCostsItsRowOnly) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("--time-limit: must be a number of seconds >= 0"), std::string::npos)
       << bad.err;
+  const auto threads = run_quadra("bench --polygons '" + kStar + "' --sizes 0.1 --threads -1");
+  EXPECT_EQ(threads.status, 1);
+  EXPECT_NE(threads.err.find("--threads: must be >= 0 (0: all cores), got -1"), std::string::npos)
+      << threads.err;
 }
 
 TEST(BenchCommand, MarkdownTableByTargetQuads) {
