@@ -9,7 +9,8 @@
 // Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
 // if every incident quad stays strictly convex (exact orientation of all corners) and the
 // incident quads' minimum scaled Jacobian does not decrease (when it stays equal, their sum must
-// increase, so a sweep never cycles). Stops early if nothing moved.
+// increase), or it stays at least kGood = 0.8 and their sum increases. Stops early if nothing
+// moved, and after `iterations` sweeps in any case.
 //
 // Order and threads. The interior nodes are coloured once, greedily in node id order, from the
 // topology only, so that no two nodes of one colour share a quad; a sweep visits colour after
@@ -489,9 +490,18 @@ class Smoother {
     return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
   }
 
+  /// A move may lower the worst incident scaled Jacobian if it stays at least kGood and the sum
+  /// rises: among good quads the mean is what is left to gain (measured: the mean at 1e4 quads
+  /// +0.002 to +0.004 on the coastlines, spiral and star5; the 1st percentile, set by the quads
+  /// below kGood, moves by under 0.02; docs/algorithms-fill.md §5).
+  static constexpr double kGood = 0.8;
+
+  /// Acceptance of a candidate: valid, and a higher worst incident scaled Jacobian, or the same
+  /// worst and a higher sum, or a worst of at least kGood and a higher sum.
   static bool better(const LocalQuality& now, const LocalQuality& old) {
-    if (!now.valid || now.min_sj < old.min_sj) return false;
-    return now.min_sj > old.min_sj || now.sum_sj > old.sum_sj;
+    if (!now.valid) return false;
+    if (now.min_sj >= old.min_sj) return now.min_sj > old.min_sj || now.sum_sj > old.sum_sj;
+    return now.min_sj >= kGood && now.sum_sj > old.sum_sj;
   }
 
   /// Objective of the ascent step: worst incident scaled Jacobian plus a tenth of their mean.
@@ -539,7 +549,8 @@ class Smoother {
       for (double t : {1.0, 0.5, 0.25, 0.125}) {
         const Point2 cand = towards(p, target, t);
         if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
-        if (better(local_quality(cand, ws, s, old.valid ? old.min_sj : -INFINITY), old)) {
+        if (better(local_quality(cand, ws, s, old.valid ? std::min(old.min_sj, kGood) : -INFINITY),
+                   old)) {
           pos_[n] = cand;
           return true;
         }
