@@ -242,7 +242,8 @@ std::pair<Figures, std::string> run_guarded(const std::string& method,
     std::memcpy(&f, c.payload.data() + 1, sizeof f);
     return {f, "ok"};
   }
-  return {Figures{}, "error: " + c.payload.substr(1)};
+  return {Figures{},
+          "error: " + (c.payload.empty() ? std::string("no result") : c.payload.substr(1))};
 }
 
 double median(std::vector<double> v) {
