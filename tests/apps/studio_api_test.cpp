@@ -211,14 +211,15 @@ TEST(RunInChild, ReportsTheBytesATimeoutADeathAndAnEscapedException) {
       0.3);
   EXPECT_EQ(c.kind, ChildOutcome::Kind::timed_out);
   EXPECT_EQ(c.payload, "");
+  // SIGKILL, not SIGSEGV: under AddressSanitizer a segfault is caught and turned into an abort.
   c = run_in_child(
       []() -> std::string {
-        ::raise(SIGSEGV);
+        ::raise(SIGKILL);
         return "never";
       },
       10);
   EXPECT_EQ(c.kind, ChildOutcome::Kind::died);
-  EXPECT_EQ(c.how, "was killed by signal " + std::to_string(SIGSEGV));
+  EXPECT_EQ(c.how, "was killed by signal " + std::to_string(SIGKILL));
   c = run_in_child([]() -> std::string { throw std::runtime_error("boom"); }, 10);
   EXPECT_EQ(c.kind, ChildOutcome::Kind::died);
   EXPECT_EQ(c.how, "exited with status 1");
