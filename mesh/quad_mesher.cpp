@@ -56,6 +56,9 @@ constexpr double kMinUlpsAtCorner = 8.0;
 /// Refuses a size at which the quads in a sharp convex corner would be only a few doubles high:
 /// the tip quad spans about min(a, incident edges) along the corner, so its height is that
 /// times sin θ / 2. Below kMinUlpsAtCorner ulps no strictly convex quad is representable there.
+/// Likewise for a reflex corner over 270° (a slit of angle φ = 360° − θ) whose width
+/// min(a, incident edges) · sin φ is below kMinUlpsAtCorner ulps: no chord direction that
+/// leaves both of its angles under 180° is representable there (a mesh fuzzer finding).
 void check_sharp_corners(const geometry::Polygon& polygon, double a) {
   auto ring = [&](const geometry::Ring& r, std::size_t index) {
     const std::size_t n = r.points.size();
@@ -63,20 +66,32 @@ void check_sharp_corners(const geometry::Polygon& polygon, double a) {
       const auto &p = r.points[(i + n - 1) % n], &v = r.points[i], &q = r.points[(i + 1) % n];
       const double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
       const double lu = std::hypot(ux, uy), lw = std::hypot(wx, wy);
-      const double sine = (uy * wx - ux * wy) / (lu * lw);      // > 0: a left (convex) turn
-      if (!(sine > 0.0) || ux * wx + uy * wy <= 0.0) continue;  // only convex corners < 90°
-      const double height = std::min({a, lu, lw}) * sine / 2.0;
+      const double sine = (uy * wx - ux * wy) / (lu * lw);       // > 0: a left (convex) turn
+      if (!(sine != 0.0) || ux * wx + uy * wy <= 0.0) continue;  // edges less than 90° apart
       const double ulp = geometry::ulp(std::max(std::abs(v.x), std::abs(v.y)));
-      if (height >= kMinUlpsAtCorner * ulp) continue;
+      // A convex corner holds the tip quad, about half as high as the corner is wide; a reflex
+      // one (a slit, over 270°) needs a chord within its 360° − θ of the bisector, which the
+      // slit's width one element from its end must resolve.
+      const bool convex = sine > 0.0;
+      const double extent = std::min({a, lu, lw}) * std::abs(sine) / (convex ? 2.0 : 1.0);
+      if (extent >= kMinUlpsAtCorner * ulp) continue;
+      const double degrees = std::asin(std::min(1.0, std::abs(sine))) * 180.0 / std::numbers::pi;
       std::ostringstream msg;
       msg.precision(17);
       msg << geometry::ring_label(index) << " vertex " << r.source_vertex[i] << " at (" << v.x
-          << ", " << v.y << "): its corner of ";
+          << ", " << v.y << "): its ";
       msg.precision(3);
-      msg << std::asin(std::min(1.0, sine)) * 180.0 / std::numbers::pi
-          << " degrees is too sharp for the precision of the coordinates at a = " << a
-          << ": the quads in it would be " << height / ulp << " ulps (" << ulp << ") high, below "
-          << kMinUlpsAtCorner << "; use a larger size or move the polygon nearer the origin";
+      if (convex)
+        msg << "corner of " << degrees
+            << " degrees is too sharp for the precision of the coordinates at a = " << a
+            << ": the quads in it would be " << extent / ulp << " ulps (" << ulp << ") high";
+      else
+        msg << "reflex corner, a slit of " << degrees
+            << " degrees, is too narrow for the precision of the coordinates at a = " << a
+            << ": the slit would be " << extent / ulp << " ulps (" << ulp
+            << ") wide one element from its end";
+      msg << ", below " << kMinUlpsAtCorner
+          << "; use a larger size or move the polygon nearer the origin";
       throw geometry::InputError(msg.str());
     }
   };

@@ -132,6 +132,30 @@ TEST(MeshFuzzRegression, NeedlesAreSplitAcross) {
   EXPECT_EQ(refusal(polygon({{0, 0}, {0, -1}, {-1, -12545}}), 12545.0 / 10), "");
 }
 
+// Finding of the 2026-12-17 run (tests/fuzz/corpus/mesh/finding-slit-ulp): a slit of 2e-5°
+// into an octagon offset by 16384 (doubles 3.6e-12 apart), at a = extent / 45. No chord from its
+// end that leaves both angles under 180° is representable, and decompose_convex threw
+// logic_error (exit 3). The size check now refuses it, naming the vertex; near the origin the
+// same polygon is meshed.
+TEST(MeshFuzzRegression, SlitAtTheCoordinatesPrecisionIsRefused) {
+  const std::vector<Point2> ring = {
+      {16383.999999940395, 16383.999997666338}, {16383.999997725943, 16383.999992599944},
+      {16383.999997725943, 16383.999997725943}, {16384.000000008382, 16383.999997733394},
+      {16383.99999772571, 16383.999997725943},  {16383.99999770592, 16383.999997725943},
+      {16384.000000050524, 16384.00000312901},  {16384.000005364418, 16384.0}};
+  const double a = 2.339792748292287e-07;
+  const std::string m = refusal(polygon(ring), a);
+  EXPECT_EQ(m.rfind("ring 0 (outer) vertex 3 at (16384.000000008382, 16383.999997733394): its "
+                    "reflex corner, a slit of 1.91e-05 degrees, is too narrow for the precision "
+                    "of the coordinates at a = 2.34e-07",
+                    0),
+            0u)
+      << m;
+  std::vector<Point2> near_origin;
+  for (const Point2& p : ring) near_origin.push_back({p.x - 16384.0, p.y - 16384.0});
+  EXPECT_EQ(refusal(polygon(near_origin), a), "");
+}
+
 // The same wedge near the origin (doubles 1e-26 apart there) is meshed validly.
 TEST(MeshFuzzRegression, TheSameSliverNearTheOriginIsMeshed) {
   const double f = std::ldexp(1.0, -32);
