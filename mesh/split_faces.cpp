@@ -400,11 +400,12 @@ std::array<FaceId, 3> apply_y(Dcel& dcel, FaceId f, const FaceShape& s, const YS
 
 }  // namespace
 
-/// A structured patch whose two opposite corners are both sharper than kSkewDeg: its grid would
-/// be rhombi of that angle throughout (an acute tip filled by one patch: star5's tips were 36°
-/// rhombi from the tip to the centre), so it is split further, which confines the sharp angle to
-/// the quads at the tip.
-bool skewed_patch(const Dcel& dcel, FaceId f) {
+/// Whether face f is a structured patch to leave to the grid fill: four corners and matching
+/// counts (as is_structured_patch), and not skewed, i.e. not two opposite corners both sharper
+/// than kSkewDeg. A skewed patch's grid would be rhombi of that angle throughout (an acute tip
+/// filled by one patch: star5's tips were 36° rhombi from the tip to the centre), so it is
+/// split further, which confines the sharp angle to the quads at the tip.
+bool unskewed_structured_patch(const Dcel& dcel, FaceId f) {
   const std::vector<Point2> ring = face_points(dcel, f);
   const auto c = structured_corners(ring);
   if (!c) return false;
@@ -414,7 +415,7 @@ bool skewed_patch(const Dcel& dcel, FaceId f) {
     const std::size_t i = (*c)[k];
     ang[k] = angle_between(sub(ring[(i + 1) % n], ring[i]), sub(ring[(i + n - 1) % n], ring[i]));
   }
-  return (ang[0] < kSkewDeg && ang[2] < kSkewDeg) || (ang[1] < kSkewDeg && ang[3] < kSkewDeg);
+  return !((ang[0] < kSkewDeg && ang[2] < kSkewDeg) || (ang[1] < kSkewDeg && ang[3] < kSkewDeg));
 }
 
 void split_faces(Dcel& dcel, const MeshOptions& options) {
@@ -427,8 +428,7 @@ void split_faces(Dcel& dcel, const MeshOptions& options) {
     if ((step & 63) == 0) check_deadline("split_faces");
     const FaceId f = work.back();
     work.pop_back();
-    if (dcel.face_size(f) <= kTemplateLimit) continue;
-    if (is_structured_patch(dcel, f) && !skewed_patch(dcel, f)) continue;
+    if (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)) continue;
     const FaceShape s = face_shape(dcel, f);
     if (const auto y = y_splitter(s, options.size)) {
       for (FaceId g : apply_y(dcel, f, s, *y)) work.push_back(g);
