@@ -241,7 +241,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
-  cmd->add_option("--smooth-iterations", args->smooth_iterations, "Smoothing sweeps (default 20)");
+  cmd->add_option("--smooth-iterations", args->smooth_iterations,
+                  "Most smoothing sweeps (default 60; stops earlier when settled)");
   cmd->add_option("--threads", args->threads,
                   "Threads of smoothing (default 0: all cores); the mesh is the same for any N")
       ->check(CLI::NonNegativeNumber);

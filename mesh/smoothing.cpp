@@ -5,12 +5,14 @@
 //    diagonal neighbours, CCW), rotate P about V onto the bisector of the link angle at V; T_a is
 //    the mean of these rotated positions;
 //  * target T_l: the mean of the edge neighbours (plain Laplacian).
-//  * an ascent step on (worst + mean/10 incident scaled Jacobian), by central differences.
+//  * an ascent step on the incident quads' score, by central differences.
 // Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
-// if every incident quad stays strictly convex (exact orientation of all corners) and the
-// incident quads' minimum scaled Jacobian does not decrease (when it stays equal, their sum must
-// increase), or it stays at least kGood = 0.8 and their sum increases. Stops early if nothing
-// moved, and after `iterations` sweeps in any case.
+// if every incident quad stays strictly convex (exact orientation of all corners) and either
+// their summed score rises while their worst scaled Jacobian stays at least min(old worst, kGood),
+// or, when the old worst is below kGood, that worst rises. The score of a quad is its scaled
+// Jacobian s less 4 (kGood - s)^2 below kGood: one sum that weighs the bad quads more, so that
+// (but for the rare worst-raising move) every accepted move raises one global sum and the sweeps
+// converge. Stops early when nothing is due, and after `iterations` sweeps in any case.
 //
 // Order and threads. The interior nodes are coloured once, greedily in node id order, from the
 // topology only, so that no two nodes of one colour share a quad; a sweep visits colour after
@@ -24,12 +26,15 @@
 // flat array, and dropped again if all its quads are rectangles (it is rebuilt, outside the
 // parallel part, should a neighbour move); the coordinates are copied into a flat array, written
 // back at the end. A node is re-visited only if it or a node of one of its incident quads moved
-// since its last visit: the outcome of smooth_node is a deterministic function of exactly those
-// positions, so a node whose neighbourhood did not change would not move again, and skipping it
-// gives bit for bit the result of full sweeps. A candidate is rejected at its first invalid
-// corner or first quad below the old minimum (the acceptance test needs both to fail), which is
-// again the same decision as computing everything. The angle target needs no trigonometry and
-// the scaled Jacobians use inverse edge lengths, each edge P-A inverted once per candidate.
+// by more than kSettled (in score or worst scaled Jacobian) since its last visit; a smaller move
+// is kept but makes no node due. (The outcome of smooth_node is a deterministic function of
+// exactly those positions, so the due set, and the mesh, do not depend on the thread count.)
+// Without kSettled the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
+// the nodes still moved in the 20th sweep; with it, 3% are due by the 40th. A candidate is rejected
+// at its first invalid corner or first quad below the old minimum (the acceptance test needs both
+// to fail), which is again the same decision as computing everything. The angle target needs no
+// trigonometry and the scaled Jacobians use inverse edge lengths, each edge P-A inverted once per
+// candidate.
 #include "mesh/smoothing.hpp"
 
 #include <algorithm>
@@ -89,10 +94,28 @@ bool interior_link(const Dcel& dcel, NodeId n, std::vector<std::uint32_t>& out) 
   return true;
 }
 
+/// Quads at or above this scaled Jacobian are good: a move may lower the worst incident one if
+/// it stays this good (among good quads the mean is what is left to gain), and the score
+/// penalises only what is below it (docs/algorithms-fill.md §5).
+constexpr double kGood = 0.8;
+
+/// A move gaining at most this much, in score and in worst scaled Jacobian, is kept but makes no
+/// neighbour due again (measured on the 13 shared polygons: 1e-3 loses 0.0004 of mean SJ at
+/// 1e5 quads, 1e-4 costs a third more time; docs/algorithms-fill.md §5).
+constexpr double kSettled = 3e-4;
+
+/// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
+/// kGood and 7.4 at 0: raising a bad quad counts up to 7 times more than a good one).
+inline double quad_score(double s) {
+  const double d = kGood - s;
+  return d > 0.0 ? s - 4.0 * d * d : s;
+}
+
 struct LocalQuality {
   bool valid = true;
   double min_sj = 1.0;
   double sum_sj = 0.0;
+  double score = 0.0;  // sum of quad_score over the quads
 };
 
 /// The parts of the quads around the node being smoothed that do not depend on its position:
@@ -429,6 +452,7 @@ class Smoother {
       if (sj < reject_below) return kInvalid;
       q.min_sj = std::min(q.min_sj, sj);
       q.sum_sj += sj;
+      q.score += quad_score(sj);
       ra = rc;
     }
     return q;
@@ -490,41 +514,43 @@ class Smoother {
     return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
   }
 
-  /// A move may lower the worst incident scaled Jacobian if it stays at least kGood and the sum
-  /// rises: among good quads the mean is what is left to gain (measured: the mean at 1e4 quads
-  /// +0.002 to +0.004 on the coastlines, spiral and star5; the 1st percentile, set by the quads
-  /// below kGood, moves by under 0.02; docs/algorithms-fill.md §5).
-  static constexpr double kGood = 0.8;
-
-  /// Acceptance of a candidate: valid, and a higher worst incident scaled Jacobian, or the same
-  /// worst and a higher sum, or a worst of at least kGood and a higher sum.
+  /// Acceptance of a candidate: valid, and a higher score with the worst incident scaled
+  /// Jacobian at least min(old worst, kGood), or a higher worst where the old one is below kGood.
   static bool better(const LocalQuality& now, const LocalQuality& old) {
     if (!now.valid) return false;
-    if (now.min_sj >= old.min_sj) return now.min_sj > old.min_sj || now.sum_sj > old.sum_sj;
-    return now.min_sj >= kGood && now.sum_sj > old.sum_sj;
+    if (old.min_sj < kGood && now.min_sj > old.min_sj) return true;
+    return now.min_sj >= std::min(old.min_sj, kGood) && now.score > old.score;
   }
 
-  /// Objective of the ascent step: worst incident scaled Jacobian plus a tenth of their mean.
-  static double objective(const LocalQuality& q, std::size_t n) {
-    return q.valid ? q.min_sj + 0.1 * q.sum_sj / double(n) : -10.0;
+  /// Whether an accepted move gained so little (in score and in worst scaled Jacobian) that the
+  /// neighbours need not be visited again for it.
+  static bool settled(const LocalQuality& now, const LocalQuality& old) {
+    return now.score - old.score <= kSettled && now.min_sj - old.min_sj <= kSettled;
   }
+
+  /// Objective of the ascent step: the score (invalid: far below any valid one).
+  static double objective(const LocalQuality& q) { return q.valid ? q.score : -1e9; }
 
   /// Ascent direction of the objective by central differences, scaled to the local edge length.
   Point2 ascent_target(const Point2& p, const Fan& ws, const Scratch& s) const {
     double len = 0.0;
-    for (std::size_t j = 0; j < ws.size(); ++j)
-      len += std::hypot(pos_[ws.a(j)].x - p.x, pos_[ws.a(j)].y - p.y);
+    for (std::size_t j = 0; j < ws.size(); ++j) {
+      const double dx = pos_[ws.a(j)].x - p.x, dy = pos_[ws.a(j)].y - p.y;
+      len += std::sqrt(dx * dx + dy * dy);
+    }
     len /= double(ws.size());
     const double h = 1e-4 * len;
     auto f = [&](double dx, double dy) {
-      return objective(local_quality({p.x + dx, p.y + dy}, ws, s), ws.size());
+      return objective(local_quality({p.x + dx, p.y + dy}, ws, s));
     };
     const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
     if (!(g > 0.0)) return p;
     return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
   }
 
-  enum class Visit { kMoved, kStayed, kRectangles };
+  /// Outcome of a visit: moved (its neighbours are due again), moved by a settled gain (they are
+  /// not), stayed, or found only rectangles.
+  enum class Visit { kMoved, kNudged, kStayed, kRectangles };
 
   /// Every incident quad already has scaled Jacobian 1 (a rectangle): nothing can improve, so
   /// the candidates are skipped (structured grids of orthogonal polygons cost nothing here).
@@ -545,22 +571,24 @@ class Smoother {
     if (!prepare(ws, s)) return Visit::kStayed;  // every candidate would be invalid
     const LocalQuality old = local_quality(p, ws, s);
     if (all_one(old)) return Visit::kRectangles;
+    const double floor = old.valid ? std::min(old.min_sj, kGood) : -INFINITY;
+    Visit outcome = Visit::kStayed;
     auto try_towards = [&](const Point2& target) {
       for (double t : {1.0, 0.5, 0.25, 0.125}) {
         const Point2 cand = towards(p, target, t);
         if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
-        if (better(local_quality(cand, ws, s, old.valid ? std::min(old.min_sj, kGood) : -INFINITY),
-                   old)) {
+        const LocalQuality now = local_quality(cand, ws, s, floor);
+        if (better(now, old)) {
           pos_[n] = cand;
+          outcome = settled(now, old) ? Visit::kNudged : Visit::kMoved;
           return true;
         }
       }
       return false;
     };
-    if (try_towards(angle_target(p, ws, s)) || try_towards(laplacian_target(ws)) ||
-        try_towards(ascent_target(p, ws, s)))
-      return Visit::kMoved;
-    return Visit::kStayed;
+    if (!try_towards(angle_target(p, ws, s)) && !try_towards(laplacian_target(ws)))
+      try_towards(ascent_target(p, ws, s));
+    return outcome;
   }
 
   Dcel& dcel_;

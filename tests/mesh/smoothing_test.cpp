@@ -163,6 +163,28 @@ TEST(Smoothing, SameResultForAnyThreadCountAndStillValid) {
       ASSERT_EQ(out[0].point(NodeId{i}), out[k].point(NodeId{i})) << k + 1 << " threads";
 }
 
+// Every accepted move raises one sum of quad scores, and gains under kSettled make no node due:
+// the sweeps settle. On a perturbed 20 x 20 grid they stop before 200 sweeps (more allowed gives
+// the same points), and 3 sweeps give a different, worse mesh (the cap is not what stops them).
+TEST(Smoothing, SweepsSettleBeforeTheCap) {
+  const auto ring = square_ring(20);
+  Dcel start = filled(ring);
+  perturb(start, ring.size(), 0.015, 5);
+  ASSERT_TRUE(all_convex(start));
+  Dcel few = start, settled = start, more = start;
+  smooth(few, 3, 1);
+  smooth(settled, 200, 1);
+  smooth(more, 100000, 1);
+  bool differs = false;
+  for (std::uint32_t i = 0; i < start.node_capacity(); ++i) {
+    ASSERT_EQ(settled.point(NodeId{i}), more.point(NodeId{i})) << "node " << i;
+    differs = differs || few.point(NodeId{i}) != settled.point(NodeId{i});
+  }
+  EXPECT_TRUE(differs);
+  EXPECT_GT(quality(settled).second, quality(few).second);
+  EXPECT_GE(quality(settled).first, quality(few).first);
+}
+
 TEST(Smoothing, ZeroIterationsIsNoOp) {
   const auto ring = square_ring(4);
   Dcel d = filled(ring);
