@@ -18,6 +18,7 @@
 #include "mesh/deadline.hpp"
 #include "mesh/face_fill.hpp"
 #include "mesh/face_shape.hpp"
+#include "mesh/needle_ladder.hpp"
 #include "mesh/splitting_cost.hpp"
 
 namespace quadra::mesh {
@@ -430,6 +431,10 @@ void split_faces(Dcel& dcel, const MeshOptions& options) {
     work.pop_back();
     if (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)) continue;
     const FaceShape s = face_shape(dcel, f);
+    if (cut_needle(dcel, f, s, options.size)) {
+      work.push_back(f);
+      continue;
+    }
     if (const auto y = y_splitter(s, options.size)) {
       for (FaceId g : apply_y(dcel, f, s, *y)) work.push_back(g);
       continue;
