@@ -75,6 +75,28 @@ Corner corner_at(const FaceShape& s, std::uint32_t u) {
   return {s.points[(u + n - 1) % n], s.points[u], s.points[(u + 1) % n]};
 }
 
+/// Whether the angle between vectors u and v is under kCornerAngleDeg: the same test as
+/// angle_between(u, v) < kCornerAngleDeg, on the cosine (no acos: this runs for every chord).
+bool sharper_than_corner(Point2 u, Point2 v) {
+  static const double kCosCorner = std::cos(kCornerAngleDeg * std::numbers::pi / 180.0);
+  return dot(u, v) > kCosCorner * (norm(u) * norm(v));
+}
+
+/// angle_term for a chord inside a convex face, the same φ up to rounding: there each angle
+/// between the chord and an incident edge is the unsigned angle of the two vectors, and the
+/// smallest has the largest cosine, so one acos per chord replaces angle_term's six atan2.
+double convex_angle_term(const Corner& ci, const Corner& cj) {
+  const Point2 w = sub(cj.at, ci.at), back{-w.x, -w.y};
+  const double lw = norm(w);
+  auto cosine = [&](Point2 at, Point2 dir, Point2 end) {
+    const Point2 u = sub(end, at);
+    return dot(u, dir) / (norm(u) * lw);
+  };
+  const double c = std::max({cosine(ci.at, w, ci.next), cosine(ci.at, w, ci.prev),
+                             cosine(cj.at, back, cj.next), cosine(cj.at, back, cj.prev)});
+  return angle_term_of_smallest(std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi);
+}
+
 /// Angle at node u of the piece that continues from u along the cycle towards u+1 and is
 /// closed by the chord u -> w (the piece lies left of w -> u -> u+1).
 double piece_angle(const FaceShape& s, std::uint32_t u, std::uint32_t w) {
@@ -99,7 +121,8 @@ CornerList piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
   CornerList pos;
   const std::uint32_t len = (j + n - i) % n;
   // Angle at i inside this piece: between the chord (i -> j) and the edge i -> i+1.
-  if (piece_angle(s, i, j) < kCornerAngleDeg) pos.push_back(0);
+  if (sharper_than_corner(sub(s.points[j], s.points[i]), sub(s.points[(i + 1) % n], s.points[i])))
+    pos.push_back(0);
   // Interior corners from the sorted corner list (the same test as face_shape's), O(log n + 5):
   // a piece with more than four corners is not structured, so the walk stops at five.
   const auto& corners = s.corners;
@@ -113,7 +136,7 @@ CornerList piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
   if (pos.size() >= 5) return pos;  // not four corners whatever the ends are
   // Angle at j inside this piece: between the edge j -> j-1 and the chord j -> i.
   const Point2 back = s.points[(j + n - 1) % n];
-  if (angle_between(sub(back, s.points[j]), sub(s.points[i], s.points[j])) < kCornerAngleDeg)
+  if (sharper_than_corner(sub(back, s.points[j]), sub(s.points[i], s.points[j])))
     pos.push_back(len);
   return pos;
 }
@@ -195,7 +218,7 @@ struct ChordTerms {
     n1 = (j + n - i) % n;
     len = norm(sub(s.points[j], s.points[i]));
     const double a1 = piece_area(s, prefix, i, j), a2 = s.area - a1;
-    const double phi = angle_term(corner_at(s, i), corner_at(s, j));
+    const double phi = convex_angle_term(corner_at(s, i), corner_at(s, j));
     const double ell = len / std::sqrt(std::max(s.area, 1e-300));  // scale-free within a face
     angle_length = w.angle * phi + w.length * ell;
     beta = balance_term(a1, a2);

@@ -46,9 +46,12 @@ SplitAngles split_angles_deg(const Corner& c, Point2 q) {
 double angle_term(const Corner& ci, const Corner& cj) {
   const SplitAngles si = split_angles_deg(ci, cj.at);
   const SplitAngles sj = split_angles_deg(cj, ci.at);
-  const double smallest = std::min({si.to_next, si.to_prev, sj.to_next, sj.to_prev});
-  const double tier = smallest < kSharpAngle ? kSharpTier : 0.0;
-  return std::clamp((90.0 - smallest) / 90.0, 0.0, 1.0) + tier;
+  return angle_term_of_smallest(std::min({si.to_next, si.to_prev, sj.to_next, sj.to_prev}));
+}
+
+double angle_term_of_smallest(double smallest_deg) {
+  const double tier = smallest_deg < kSharpAngle ? kSharpTier : 0.0;
+  return std::clamp((90.0 - smallest_deg) / 90.0, 0.0, 1.0) + tier;
 }
 
 double length_term(double length, double a) { return length / a; }

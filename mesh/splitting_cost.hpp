@@ -35,6 +35,9 @@ struct SplitAngles {
 /// every chord without one). Inputs: the corners at both chord ends.
 [[nodiscard]] double angle_term(const Corner& ci, const Corner& cj);
 
+/// φ from the smallest of those four angles (degrees): what angle_term returns for it.
+[[nodiscard]] double angle_term_of_smallest(double smallest_deg);
+
 /// ℓ = chord length / a.
 [[nodiscard]] double length_term(double length, double a);
 
