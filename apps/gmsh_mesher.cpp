@@ -1,19 +1,20 @@
-// Gmsh's quad meshers through its C++ API (only when built with QUADRA_HAVE_GMSH).
+// Gmsh's quad meshers for `quadra bench`. Built with QUADRA_HAVE_GMSH, Gmsh itself is in a
+// module, libquadra_gmsh.so (apps/gmsh/gmsh_plugin.cpp), opened here on first use: quadra does
+// not load Gmsh's 91 shared libraries unless a Gmsh run is asked for.
 #include "apps/gmsh_mesher.hpp"
 
 #include <stdexcept>
 
 #ifdef QUADRA_HAVE_GMSH
-#include <gmsh.h>
+#include <dlfcn.h>
+#include <unistd.h>
 
-#include <algorithm>
-#include <array>
-#include <cstdint>
 #include <cstdlib>
-#include <tuple>
-#include <unordered_map>
-#include <utility>
+#include <filesystem>
+#include <system_error>
 #include <vector>
+
+#include "apps/gmsh/gmsh_plugin.hpp"
 #endif
 
 namespace quadra::apps {
@@ -30,111 +31,66 @@ mesh::MixedMesh gmsh_mesh(const geometry::Polygon&, double, GmshSetting) {
 
 namespace {
 
-/// Initializes Gmsh once per process (quiet, one thread); finalized at exit.
-void ensure_gmsh() {
-  static const bool initialized = [] {
-    gmsh::initialize();
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.Verbosity", 1);
-    gmsh::option::setNumber("General.NumThreads", 1);
-    gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);
-    std::atexit([] { gmsh::finalize(); });
-    return true;
+constexpr const char* kModule = "libquadra_gmsh.so";
+
+/// The module's entry points, or the reason it could not be opened.
+struct GmshModule {
+  QuadraGmshVersionFn version = nullptr;
+  QuadraGmshMeshFn mesh = nullptr;
+  std::string error;
+};
+
+/// Where the module is looked for: $QUADRA_GMSH_MODULE, next to the executable (the build
+/// tree), the install's lib/quadra.
+std::vector<std::filesystem::path> module_candidates() {
+  std::vector<std::filesystem::path> out;
+  if (const char* env = std::getenv("QUADRA_GMSH_MODULE")) out.emplace_back(env);
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) out.push_back(exe.parent_path() / kModule);
+  out.push_back(std::filesystem::path(QUADRA_GMSH_MODULE_DIR) / kModule);
+  return out;
+}
+
+/// Opens the module once (it stays loaded: Gmsh finalizes at exit).
+const GmshModule& gmsh_module() {
+  static const GmshModule module = [] {
+    GmshModule m;
+    for (const auto& path : module_candidates()) {
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle == nullptr) {
+        m.error += (m.error.empty() ? "" : "; ") + std::string(dlerror());
+        continue;
+      }
+      m.version = reinterpret_cast<QuadraGmshVersionFn>(dlsym(handle, "quadra_gmsh_version_v1"));
+      m.mesh = reinterpret_cast<QuadraGmshMeshFn>(dlsym(handle, "quadra_gmsh_mesh_v1"));
+      if (m.version != nullptr && m.mesh != nullptr) return m;
+      m.error += (m.error.empty() ? "" : "; ") + path.string() + ": not a quadra Gmsh module";
+      m.version = nullptr, m.mesh = nullptr;
+    }
+    return m;
   }();
-  (void)initialized;
+  return module;
 }
 
 }  // namespace
 
-bool gmsh_available() { return true; }
+bool gmsh_available() { return gmsh_module().mesh != nullptr; }
 
 std::string gmsh_version() {
-  ensure_gmsh();
-  std::string v;
-  gmsh::option::getString("General.Version", v);
-  return v;
+  const GmshModule& m = gmsh_module();
+  return m.version != nullptr ? m.version() : "";
 }
 
 mesh::MixedMesh gmsh_mesh(const geometry::Polygon& polygon, double h, GmshSetting setting) {
-  ensure_gmsh();
-  gmsh::clear();
-  gmsh::model::add("quadra");
-  std::vector<const geometry::Ring*> rings{&polygon.outer};
-  for (const auto& hole : polygon.holes) rings.push_back(&hole);
-  std::unordered_map<int, std::pair<std::uint32_t, std::uint32_t> > curve_tag;  // -> (ring, edge)
-  std::vector<int> loops;
-  for (std::uint32_t r = 0; r < rings.size(); ++r) {
-    const geometry::Ring& ring = *rings[r];
-    std::vector<int> points, lines;
-    for (const auto& p : ring.points) points.push_back(gmsh::model::geo::addPoint(p.x, p.y, 0, h));
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const int line = gmsh::model::geo::addLine(points[i], points[(i + 1) % points.size()]);
-      lines.push_back(line);
-      curve_tag[line] = {r, ring.source_edge[i]};
-    }
-    loops.push_back(gmsh::model::geo::addCurveLoop(lines));
-  }
-  gmsh::model::geo::addPlaneSurface(loops);
-  gmsh::model::geo::synchronize();
-  // The anchor CSV used Mesh.Algorithm 8 (Frontal-Delaunay for quads), but Debian's Gmsh 4.8.4
-  // segfaults in it on this machine (in backgroundMesh::getAngle; the gmsh command line too,
-  // even on the unit square), so Frontal-Delaunay (6) + Blossom it is. See docs/benchmarks.md.
-  gmsh::option::setNumber("Mesh.Algorithm", 6);
-  gmsh::option::setNumber("Mesh.RecombineAll", 1);
-  gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);
-  gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", setting == GmshSetting::allquad ? 1 : 0);
-  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
-  gmsh::model::mesh::generate(2);
-
+  const GmshModule& m = gmsh_module();
+  if (m.mesh == nullptr)
+    throw std::runtime_error("Gmsh's module " + std::string(kModule) +
+                             " could not be loaded: " + m.error);
   mesh::MixedMesh out;
-  std::vector<std::size_t> tags;
-  std::vector<double> xyz, param;
-  gmsh::model::mesh::getNodes(tags, xyz, param);
-  std::unordered_map<std::size_t, std::uint32_t> index;
-  index.reserve(tags.size());
-  for (std::size_t i = 0; i < tags.size(); ++i) {
-    index[tags[i]] = static_cast<std::uint32_t>(out.nodes.size());
-    out.nodes.push_back({xyz[3 * i], xyz[3 * i + 1]});
-  }
-  double total = 0.0;  // twice the summed signed area, to orient the elements as a whole
-  std::vector<int> types;
-  std::vector<std::vector<std::size_t> > elem_tags, node_tags;
-  gmsh::model::mesh::getElements(types, elem_tags, node_tags, 2, -1);
-  for (std::size_t b = 0; b < types.size(); ++b) {
-    const int k = types[b] == 3 ? 4 : types[b] == 2 ? 3 : 0;
-    if (k == 0) throw std::runtime_error("gmsh_mesh: unexpected 2D element type");
-    for (std::size_t e = 0; e * k < node_tags[b].size(); ++e) {
-      std::array<std::uint32_t, 4> v{};
-      for (int j = 0; j < k; ++j) v[j] = index.at(node_tags[b][e * k + j]);
-      for (int j = 0; j < k; ++j) {
-        const auto& p = out.nodes[v[j]];
-        const auto& q = out.nodes[v[(j + 1) % k]];
-        total += p.x * q.y - q.x * p.y;
-      }
-      if (k == 4)
-        out.quads.push_back(v);
-      else
-        out.triangles.push_back({v[0], v[1], v[2]});
-    }
-  }
-  if (total < 0.0) {
-    for (auto& q : out.quads) std::reverse(q.begin(), q.end());
-    for (auto& t : out.triangles) std::reverse(t.begin(), t.end());
-  }
-  for (const auto& [line, tag] : curve_tag) {
-    std::vector<int> ltypes;
-    std::vector<std::vector<std::size_t> > letags, lntags;
-    gmsh::model::mesh::getElements(ltypes, letags, lntags, 1, line);
-    for (std::size_t b = 0; b < ltypes.size(); ++b)
-      for (std::size_t e = 0; 2 * e + 1 < lntags[b].size(); ++e)
-        out.boundary.push_back(
-            {index.at(lntags[b][2 * e]), index.at(lntags[b][2 * e + 1]), tag.first, tag.second});
-  }
-  std::sort(out.boundary.begin(), out.boundary.end(), [](const auto& x, const auto& y) {
-    return std::tie(x.ring, x.edge, x.a) < std::tie(y.ring, y.edge, y.a);
-  });
-  gmsh::clear();
+  std::string error;
+  if (!m.mesh(&polygon, h, setting == GmshSetting::allquad, &out, &error))
+    throw std::runtime_error(error);
   return out;
 }
 
