@@ -244,7 +244,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("--smooth-iterations", args->smooth_iterations,
                   "Most smoothing sweeps (default 60; stops earlier when settled)");
   cmd->add_option("--threads", args->threads,
-                  "Threads of smoothing (default 0: all cores); the mesh is the same for any N")
+                  "Threads of smoothing and of the fill's face plans (default 0: all cores); the "
+                  "mesh is the same for any N")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--color-quality", args->color_quality,
                 "Pictures: colour quads by scaled Jacobian, with a legend");

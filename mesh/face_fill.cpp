@@ -29,8 +29,8 @@ namespace {
 
 /// Nodes of f that are flat by construction: both half-edges on one construction line
 /// (kLineAttribute), so a clockwise turn there is a rounding error of the Steiner node's place.
-std::vector<bool> flat_by_construction(Dcel& dcel, FaceId f) {
-  const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+std::vector<bool> flat_by_construction(const Dcel& dcel, FaceId f,
+                                       const Attribute<HalfedgeId, std::uint32_t>& line) {
   const std::vector<HalfedgeId> hs = dcel.face_halfedges(f);
   std::vector<bool> flat(hs.size());
   for (std::size_t i = 0; i < hs.size(); ++i) {
@@ -93,27 +93,43 @@ FillPlan choose_plan(const std::vector<Point2>& ring) {
 
 }  // namespace
 
-void fill_face(Dcel& dcel, FaceId f, double /*a*/) {
+FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
+                        const Attribute<HalfedgeId, std::uint32_t>& line) {
+  FaceFill fill;
   const std::vector<Point2> ring = face_points(dcel, f);
-  check_fillable(f, ring, flat_by_construction(dcel, f));
-  if (is_strictly_convex_quad(ring)) return;
+  check_fillable(f, ring, flat_by_construction(dcel, f, line));
+  if (is_strictly_convex_quad(ring)) return fill;
   if (const auto corners = structured_corners(ring)) {
     // The structured grid goes in row by row: the general peeler's bookkeeping is not needed.
     FillPlan grid = structured_plan(ring, *corners);
     if (robust(grid)) {
       const std::size_t nr = ring.size();
-      insert_structured_plan(dcel, f, grid, ((*corners)[1] + nr - (*corners)[0]) % nr,
-                             ((*corners)[2] + nr - (*corners)[1]) % nr);
-      return;
+      fill.kind = FaceFill::Kind::kStructured;
+      fill.plan = std::move(grid);
+      fill.n = ((*corners)[1] + nr - (*corners)[0]) % nr;
+      fill.m = ((*corners)[2] + nr - (*corners)[1]) % nr;
+      return fill;
     }
   }
-  FillPlan plan;
   try {
-    plan = choose_plan(ring);
+    fill.plan = choose_plan(ring);
   } catch (const std::logic_error& e) {
     fail(f, ring, e.what());
   }
-  apply_fill_plan(dcel, f, plan);
+  fill.kind = FaceFill::Kind::kPlan;
+  return fill;
+}
+
+void apply_face_fill(Dcel& dcel, FaceId f, const FaceFill& fill) {
+  if (fill.kind == FaceFill::Kind::kStructured)
+    insert_structured_plan(dcel, f, fill.plan, fill.n, fill.m);
+  else if (fill.kind == FaceFill::Kind::kPlan)
+    apply_fill_plan(dcel, f, fill.plan);
+}
+
+void fill_face(Dcel& dcel, FaceId f, double /*a*/) {
+  const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  apply_face_fill(dcel, f, plan_face_fill(dcel, f, line));
 }
 
 bool is_structured_patch(const Dcel& dcel, FaceId f) {

@@ -1,6 +1,10 @@
 #pragma once
 // Stage 4: templates, structured fill and the guaranteed fallback (DESIGN §6).
+#include <cstddef>
+#include <cstdint>
+
 #include "mesh/dcel.hpp"
+#include "mesh/fill_plan.hpp"
 
 namespace quadra::mesh {
 
@@ -11,6 +15,24 @@ namespace quadra::mesh {
 /// interpolation) for quad-like faces with matching opposite side counts; otherwise the
 /// provable ring-and-fan fallback. Throws std::logic_error if the face cannot be filled (a bug).
 void fill_face(Dcel& dcel, FaceId f, double a);
+
+/// What fill_face inserts into one face: nothing (it is a strictly convex quad already), a
+/// structured grid of n × m quads, or a general plan.
+struct FaceFill {
+  enum class Kind { kNone, kStructured, kPlan } kind = Kind::kNone;  ///< which of the three
+  FillPlan plan;                                                     ///< the quads to insert
+  std::size_t n = 0, m = 0;  ///< structured: sub-edges of the first and second side
+};
+
+/// fill_face's plan for face f, computed without changing the dcel: several threads may plan
+/// faces of one dcel at once. line = the dcel's kLineAttribute half-edge attribute (fetched
+/// once, on the calling thread, since fetching may create it). Throws as fill_face does.
+FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
+                        const Attribute<HalfedgeId, std::uint32_t>& line);
+
+/// Inserts a plan made by plan_face_fill for f (no other change to f since). Adds interior nodes
+/// only, so the plans of other faces stay valid.
+void apply_face_fill(Dcel& dcel, FaceId f, const FaceFill& fill);
 
 /// True if f has 4 corners (nodes whose interior angle is clearly below 180°), all others flat,
 /// and opposite sides have equal sub-edge counts: the case for a structured grid.

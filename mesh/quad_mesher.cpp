@@ -4,21 +4,26 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "geometry/input_error.hpp"
 #include "geometry/polygon_measures.hpp"
 #include "geometry/precision.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/boundary_subdivision.hpp"
+#include "mesh/chord.hpp"
 #include "mesh/convex_decomposition.hpp"
 #include "mesh/deadline.hpp"
 #include "mesh/face_fill.hpp"
+#include "mesh/loop_pool.hpp"
 #include "mesh/smoothing.hpp"
 #include "mesh/split_faces.hpp"
 #include "mesh/to_quad_mesh.hpp"
@@ -163,12 +168,45 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
   }
 }
 
-/// Fills every face left by the splitters with quads.
-void fill_all_faces(Dcel& dcel, double a) {
+/// Faces planned at once by fill_all_faces: enough to share among threads, few enough that
+/// their plans (about the size of their quads) add little to the peak memory.
+constexpr std::uint32_t kFillBatch = 256;
+
+/// Fills every face left by the splitters with quads. Batch by batch, the faces' plans are made
+/// on `threads` threads (plan_face_fill reads the dcel only), then inserted one by one in face
+/// order: a plan adds interior nodes only, so the others stay valid, and the mesh is the one
+/// face-by-face filling gives, for any thread count. An error is raised at its face, in order.
+void fill_all_faces(Dcel& dcel, int threads) {
   const std::uint32_t faces = dcel.face_capacity();  // new faces are quads already
-  for (std::uint32_t k = 0; k < faces; ++k) {
-    if ((k & 63) == 0) check_deadline("fill_faces");
-    if (!dcel.is_removed(FaceId(k))) fill_face(dcel, FaceId(k), a);
+  const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  std::optional<LoopPool> pool;
+  if (resolve_threads(threads) > 1 && faces > kFillBatch) pool.emplace(resolve_threads(threads));
+  std::vector<FaceFill> fills(kFillBatch);
+  std::vector<std::exception_ptr> errors(kFillBatch);
+  for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {
+    check_deadline("fill_faces");
+    const std::uint32_t count = std::min(kFillBatch, faces - begin);
+    const LoopPool::Body plan = [&](std::size_t lo, std::size_t hi, std::size_t) {
+      for (std::size_t k = lo; k < hi; ++k) {
+        const FaceId f(begin + std::uint32_t(k));
+        fills[k] = FaceFill{};
+        errors[k] = nullptr;
+        if (dcel.is_removed(f)) continue;
+        try {
+          fills[k] = plan_face_fill(dcel, f, line);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      }
+    };
+    if (pool)
+      pool->run(count, 4, plan);
+    else
+      plan(0, count, 0);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      if (errors[k]) std::rethrow_exception(errors[k]);
+      if (!dcel.is_removed(FaceId(begin + k))) apply_face_fill(dcel, FaceId(begin + k), fills[k]);
+    }
   }
 }
 
@@ -235,7 +273,8 @@ Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, St
   stage(times, on_stage, observer, dcel, "decompose_convex",
         [&] { decompose_convex(dcel, options); });
   stage(times, on_stage, observer, dcel, "split_faces", [&] { split_faces(dcel, options); });
-  stage(times, on_stage, observer, dcel, "fill_faces", [&] { fill_all_faces(dcel, options.size); });
+  stage(times, on_stage, observer, dcel, "fill_faces",
+        [&] { fill_all_faces(dcel, options.threads); });
   if (options.smooth)
     stage(times, on_stage, observer, dcel, "smooth",
           [&] { smooth(dcel, options.smoothing_iterations, options.threads); });

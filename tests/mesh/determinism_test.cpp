@@ -76,8 +76,9 @@ TEST(Determinism, SameMeshAcrossRunsAndThreads) {
         std::string(kJobs[t % std::size(kJobs)].polygon) + " thread " + std::to_string(t));
 }
 
-// Smoothing visits one colour's nodes on several threads (mesh/smoothing.cpp): the mesh must
-// not depend on how many. Sizes give 7e3-1.2e4 quads, so colours are big enough to be shared.
+// Smoothing visits one colour's nodes on several threads (mesh/smoothing.cpp), and the fill
+// plans batches of 256 faces on them (fill_all_faces): the mesh must not depend on how many.
+// Sizes give 7e3-1.2e4 quads, so colours and batches are big enough to be shared.
 TEST(Determinism, SameMeshForAnyThreadCount) {
   const std::pair<std::string, double> inputs[] = {
       {std::string(QUADRA_TEST_DATA_DIR) + "/iceland.poly.txt", 0.006},
