@@ -2,10 +2,14 @@
 // with the solution, pictures, smoothing, refusals that write nothing.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
+#include <utility>
 
 #include "apps/run_quadra.hpp"
 #include "fem/io/nodes_csv_reader.hpp"
@@ -22,17 +26,29 @@ std::string temp(const std::string& name) {
   return ::testing::TempDir() + "quadra_contour_" + name;
 }
 
-/// The floor plan solved once for every test here.
+/// The floor plan solved once per test process, into a folder of its own: ctest runs these
+/// tests as separate processes at once, and one removing a shared folder while another wrote
+/// into it failed a clean-checkout run ("cannot write …/temperature.svg").
 const std::string& solved() {
-  static const std::string dir = [] {
-    const std::string d = temp("floorplan");
-    fs::remove_all(d);
-    const auto r =
-        run_quadra("solve '" QUADRA_TEST_DATA_DIR "/floorplan.problem.json' -o '" + d + "'");
-    EXPECT_EQ(r.status, 0) << r.err;
-    return d;
-  }();
-  return dir;
+  /// The folder, removed when the process ends (built in place: never copied, so never
+  /// removed early by a copy's destructor).
+  struct Folder {
+    explicit Folder(std::string p) : path(std::move(p)) {
+      fs::remove_all(path);
+      const auto r =
+          run_quadra("solve '" QUADRA_TEST_DATA_DIR "/floorplan.problem.json' -o '" + path + "'");
+      EXPECT_EQ(r.status, 0) << r.err;
+    }
+    Folder(const Folder&) = delete;
+    Folder& operator=(const Folder&) = delete;
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+    std::string path;
+  };
+  static const Folder dir(temp("floorplan_" + std::to_string(::getpid())));
+  return dir.path;
 }
 
 std::string inputs() { return "'" + solved() + "/mesh.msh' '" + solved() + "/nodes.csv'"; }
