@@ -41,6 +41,15 @@ FaceShape face_shape(Dcel& dcel, FaceId f) {
     if (s.turn[i] > 0 && s.angle[i] < kCornerAngleDeg) s.corners.push_back(std::uint32_t(i));
     s.area += 0.5 * (b.x * c.y - c.x * b.y);
   }
+  // Backwards twice round the cycle, so that the distances wrap past node 0.
+  s.to_turn.assign(n, std::uint32_t(n));
+  for (std::size_t step = 2 * n; step-- > 0;) {
+    const std::size_t k = step % n;
+    if (s.turn[k] != 0)
+      s.to_turn[k] = 0;
+    else if (s.to_turn[(k + 1) % n] < n)
+      s.to_turn[k] = s.to_turn[(k + 1) % n] + 1;
+  }
   return s;
 }
 
@@ -58,10 +67,11 @@ std::vector<std::uint32_t> side_counts(const FaceShape& shape) {
 
 bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j) {
   const std::uint32_t n = shape.size();
+  // Whether a node strictly between from and to (along the cycle) turns: the first turning node
+  // from from + 1 on lies before to.
   auto arc_turns = [&](std::uint32_t from, std::uint32_t to) {
-    for (std::uint32_t k = (from + 1) % n; k != to; k = (k + 1) % n)
-      if (shape.turn[k] != 0) return true;
-    return false;
+    const std::uint32_t len = (to + n - from) % n;
+    return 1 + std::uint64_t(shape.to_turn[(from + 1) % n]) < len;
   };
   if (i == j || (i + 1) % n == j || (j + 1) % n == i) return false;
   return arc_turns(i, j) && arc_turns(j, i);

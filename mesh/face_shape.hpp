@@ -15,7 +15,10 @@ struct FaceShape {
   std::vector<int> turn;      ///< exact orientation(prev, cur, next): +1 convex, 0 flat, -1 reflex
   std::vector<double> angle;  ///< interior angle at node i, degrees
   std::vector<std::uint32_t> corners;  ///< indices with angle < kCornerAngleDeg, ascending
-  double area = 0.0;                   ///< signed area (> 0 for a bounded face)
+  /// to_turn[i]: steps from node i to the first node at or after it (cyclically) with a strict
+  /// turn (turn != 0), n if there is none; chord_is_interior's arcs in O(1).
+  std::vector<std::uint32_t> to_turn;
+  double area = 0.0;  ///< signed area (> 0 for a bounded face)
 
   /// Number of nodes (= half-edges) of the cycle.
   [[nodiscard]] std::uint32_t size() const { return std::uint32_t(points.size()); }
