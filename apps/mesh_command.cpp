@@ -40,7 +40,7 @@ struct MeshArgs {
   std::string weights;
   bool no_smooth = false;
   int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
-  int threads = 0;  ///< --threads N: threads of smoothing (0: all cores)
+  int threads = 0;  ///< --threads N: threads of smoothing and fill planning (0: all cores)
   std::string stats;
   bool color_quality = false;
   std::uint64_t max_elements = mesh::MeshOptions{}.max_elements;
