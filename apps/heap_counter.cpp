@@ -50,6 +50,8 @@ namespace {
 
 std::atomic<std::ptrdiff_t> g_live{0};
 std::atomic<std::ptrdiff_t> g_peak{0};
+/// Whether the malloc wrappers count (heap_counting_start); set in main before any thread.
+std::atomic<bool> g_on{false};
 
 }  // namespace
 
@@ -62,6 +64,8 @@ void count_heap(std::ptrdiff_t delta) noexcept {
   while (now > peak && !g_peak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
   }
 }
+
+void heap_counting_start() { g_on.store(true, std::memory_order_relaxed); }
 
 #if QUADRA_HEAP_ASAN
 namespace {
@@ -90,7 +94,7 @@ const bool g_hooks_installed = [] {
 
 bool heap_counting() { return g_hooks_installed; }
 #else
-bool heap_counting() { return true; }
+bool heap_counting() { return g_on.load(std::memory_order_relaxed); }
 #endif
 std::ptrdiff_t heap_live_bytes() { return g_live.load(std::memory_order_relaxed); }
 void heap_reset_peak() { g_peak.store(g_live.load(std::memory_order_relaxed)); }
@@ -105,23 +109,26 @@ std::ptrdiff_t usable(void* p) noexcept {
   return p ? static_cast<std::ptrdiff_t>(malloc_usable_size(p)) : 0;
 }
 
+bool on() noexcept { return quadra::apps::g_on.load(std::memory_order_relaxed); }
+
 }  // namespace
 
 extern "C" {
 
 void* malloc(std::size_t n) {
   void* p = __libc_malloc(n);
-  quadra::apps::count_heap(usable(p));
+  if (on()) quadra::apps::count_heap(usable(p));
   return p;
 }
 
 void* calloc(std::size_t n, std::size_t m) {
   void* p = __libc_calloc(n, m);
-  quadra::apps::count_heap(usable(p));
+  if (on()) quadra::apps::count_heap(usable(p));
   return p;
 }
 
 void* realloc(void* old, std::size_t n) {
+  if (!on()) return __libc_realloc(old, n);
   const std::ptrdiff_t before = usable(old);
   void* p = __libc_realloc(old, n);
   if (p != nullptr || n == 0) quadra::apps::count_heap(usable(p) - before);
@@ -129,13 +136,13 @@ void* realloc(void* old, std::size_t n) {
 }
 
 void free(void* p) {
-  quadra::apps::count_heap(-usable(p));
+  if (on()) quadra::apps::count_heap(-usable(p));
   __libc_free(p);
 }
 
 void* memalign(std::size_t align, std::size_t n) {
   void* p = __libc_memalign(align, n);
-  quadra::apps::count_heap(usable(p));
+  if (on()) quadra::apps::count_heap(usable(p));
   return p;
 }
 

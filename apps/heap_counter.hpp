@@ -9,7 +9,14 @@
 
 namespace quadra::apps {
 
-/// True when the allocation hooks are compiled in.
+/// Starts counting. `main` calls it for `quadra bench` only, before anything else: the other
+/// commands do not report the heap, and counting every malloc and free cost them about 3% of
+/// a mesh run (one atomic counter shared by all threads). Blocks allocated before are not
+/// counted (static initialisation: a few small ones). Under AddressSanitizer the hooks always
+/// count.
+void heap_counting_start();
+
+/// True when allocations are being counted.
 [[nodiscard]] bool heap_counting();
 
 /// Bytes currently allocated (live blocks' usable sizes).

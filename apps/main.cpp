@@ -3,13 +3,16 @@
 
 #include <exception>
 #include <iostream>
+#include <string_view>
 
 #include "apps/commands.hpp"
+#include "apps/heap_counter.hpp"
 #include "apps/huge_pages.hpp"
 #include "geometry/input_error.hpp"
 
 int main(int argc, char** argv) {
   quadra::apps::reexec_with_huge_pages(argv);
+  if (argc > 1 && std::string_view(argv[1]) == "bench") quadra::apps::heap_counting_start();
   CLI::App app{"quadra: direct all-quadrilateral meshing of 2D polygons and heat conduction"};
   app.require_subcommand(1);
   quadra::apps::Action action;
