@@ -509,8 +509,27 @@ class Smoother {
 
 }  // namespace
 
+/// Whether every face is a quad whose scaled Jacobian is 1 to within 1e-15. Then no node would
+/// move: each visit would find its quads rectangles to within 1e-14 (Smoother's all_one, on the
+/// same corners; the tighter bound covers the two formulas' rounding), so smoothing can stop
+/// before building any node's ring. One pass over the quads: the square's grid at 1e6 quads
+/// took 0.16 s of colouring and ring building to move nothing.
+bool all_rectangles(const Dcel& dcel) {
+  for (std::uint32_t k = 0; k < dcel.face_capacity(); ++k) {
+    const FaceId f{k};
+    if (dcel.is_removed(f)) continue;
+    const HalfedgeId h0 = dcel.face(f).halfedge, h1 = dcel.next(h0), h2 = dcel.next(h1),
+                     h3 = dcel.next(h2);
+    if (dcel.next(h3) != h0) return false;
+    const double sj = scaled_jacobian(dcel.point(dcel.origin(h0)), dcel.point(dcel.origin(h1)),
+                                      dcel.point(dcel.origin(h2)), dcel.point(dcel.origin(h3)));
+    if (!(sj >= 1.0 - 1e-15)) return false;
+  }
+  return true;
+}
+
 void smooth(Dcel& dcel, int iterations, int threads) {
-  if (iterations <= 0) return;
+  if (iterations <= 0 || all_rectangles(dcel)) return;
   Smoother(dcel, threads).run(iterations);
 }
 
