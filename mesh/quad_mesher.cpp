@@ -57,6 +57,10 @@ constexpr double kMinUlpsPerSize = 1024.0;
 
 /// Least height of the quads at a sharp corner, in ulps of its coordinates (check_sharp_corners).
 constexpr double kMinUlpsAtCorner = 8.0;
+/// Least width of a slit one element from its end, in ulps (check_sharp_corners): a slit of
+/// 11.6° near 4194304, 15.8 ulps wide there, left no representable chord (mesh fuzzer run 10,
+/// which 8 ulps let through); 32 leaves a margin of 2 over that finding.
+constexpr double kMinUlpsAtSlit = 32.0;
 
 /// Refuses a size at which the quads in a sharp convex corner would be only a few doubles high:
 /// the tip quad spans about min(a, incident edges) along the corner, so its height is that
@@ -79,7 +83,8 @@ void check_sharp_corners(const geometry::Polygon& polygon, double a) {
       // slit's width one element from its end must resolve.
       const bool convex = sine > 0.0;
       const double extent = std::min({a, lu, lw}) * std::abs(sine) / (convex ? 2.0 : 1.0);
-      if (extent >= kMinUlpsAtCorner * ulp) continue;
+      const double least = convex ? kMinUlpsAtCorner : kMinUlpsAtSlit;
+      if (extent >= least * ulp) continue;
       const double degrees = std::asin(std::min(1.0, std::abs(sine))) * 180.0 / std::numbers::pi;
       std::ostringstream msg;
       msg.precision(17);
@@ -95,8 +100,7 @@ void check_sharp_corners(const geometry::Polygon& polygon, double a) {
             << " degrees, is too narrow for the precision of the coordinates at a = " << a
             << ": the slit would be " << extent / ulp << " ulps (" << ulp
             << ") wide one element from its end";
-      msg << ", below " << kMinUlpsAtCorner
-          << "; use a larger size or move the polygon nearer the origin";
+      msg << ", below " << least << "; use a larger size or move the polygon nearer the origin";
       throw geometry::InputError(msg.str());
     }
   };

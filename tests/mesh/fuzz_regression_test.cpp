@@ -156,6 +156,29 @@ TEST(MeshFuzzRegression, SlitAtTheCoordinatesPrecisionIsRefused) {
   EXPECT_EQ(refusal(polygon(near_origin), a), "");
 }
 
+// Mesh fuzzer run 10: a slit of 11.6° near 2^22, 15.8 ulps wide one element from its end, passed
+// the 8-ulp rule and decompose_convex found no chord (logic_error, exit 3). Slits are now held
+// to 32 ulps; the same polygon near the origin is meshed.
+TEST(MeshFuzzRegression, SlitOfSixteenUlpsIsRefused) {
+  const std::vector<Point2> ring = {{4194303.999997519, 4194303.99999751},
+                                    {4194303.9999975464, 4194303.9999975464},
+                                    {4194303.999997554, 4194303.9999975106},
+                                    {4194303.9999975464, 4194304.000000061},
+                                    {4194304.0, 4194304.0},
+                                    {4194304.0, 4194303.999997529}};
+  const double a = 2.550426870584488e-06;
+  const std::string m = refusal(polygon(ring), a);
+  EXPECT_EQ(m.rfind("ring 0 (outer) vertex 2 at (4194303.9999975539, 4194303.9999975106): its "
+                    "reflex corner, a slit of 11.6 degrees, is too narrow",
+                    0),
+            0u)
+      << m;
+  EXPECT_NE(m.find("15.8 ulps"), std::string::npos) << m;
+  std::vector<Point2> near_origin;
+  for (const Point2& p : ring) near_origin.push_back({p.x - 4194304.0, p.y - 4194304.0});
+  EXPECT_EQ(refusal(polygon(near_origin), a), "");
+}
+
 // The same wedge near the origin (doubles 1e-26 apart there) is meshed validly.
 TEST(MeshFuzzRegression, TheSameSliverNearTheOriginIsMeshed) {
   const double f = std::ldexp(1.0, -32);
