@@ -24,6 +24,7 @@
 #include "mesh/deadline.hpp"
 #include "mesh/face_fill.hpp"
 #include "mesh/loop_pool.hpp"
+#include "mesh/narrow_gaps.hpp"
 #include "mesh/smoothing.hpp"
 #include "mesh/split_faces.hpp"
 #include "mesh/to_quad_mesh.hpp"
@@ -147,6 +148,7 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
     throw geometry::InputError(msg.str());
   }
   check_sharp_corners(polygon, a);
+  check_narrow_gaps(polygon);
   const double estimate = estimate_quads(polygon, a);
   if (estimate > double(options.max_elements)) {
     std::ostringstream msg;

@@ -156,9 +156,9 @@ TEST(MeshFuzzRegression, SlitAtTheCoordinatesPrecisionIsRefused) {
   EXPECT_EQ(refusal(polygon(near_origin), a), "");
 }
 
-// Mesh fuzzer run 10: a slit of 11.6° near 2^22, 15.8 ulps wide one element from its end, passed
-// the 8-ulp rule and decompose_convex found no chord (logic_error, exit 3). Slits are now held
-// to 32 ulps; the same polygon near the origin is meshed.
+// Mesh fuzzer run 10 (tests/fuzz/corpus/mesh/finding-slit-16ulps): a slit of 11.6° near 2^22, 15.8
+// ulps wide one element from its end, passed the 8-ulp rule and decompose_convex found no chord
+// (logic_error, exit 3). Slits are now held to 32 ulps; the same polygon near the origin is meshed.
 TEST(MeshFuzzRegression, SlitOfSixteenUlpsIsRefused) {
   const std::vector<Point2> ring = {{4194303.999997519, 4194303.99999751},
                                     {4194303.9999975464, 4194303.9999975464},
@@ -176,6 +176,29 @@ TEST(MeshFuzzRegression, SlitOfSixteenUlpsIsRefused) {
   EXPECT_NE(m.find("15.8 ulps"), std::string::npos) << m;
   std::vector<Point2> near_origin;
   for (const Point2& p : ring) near_origin.push_back({p.x - 4194304.0, p.y - 4194304.0});
+  EXPECT_EQ(refusal(polygon(near_origin), a), "");
+}
+
+// Mesh fuzzer run 10 (tests/fuzz/corpus/mesh/finding-vertex-near-edge): a reflex vertex near 32768
+// half an ulp from an edge it is not on (the polygon does not cross itself) left decompose_convex
+// without a chord (logic_error, exit 3). check_narrow_gaps refuses it, naming the vertex and the
+// edge; near the origin it is meshed.
+TEST(MeshFuzzRegression, VertexHalfAnUlpFromAnEdgeIsRefused) {
+  const std::vector<Point2> ring = {{32768.00000005937, 32768.00000011921},
+                                    {32768.000000000466, 32768.0},
+                                    {32768.0, 32768.0},
+                                    {32767.999999999767, 32768.00000011898},
+                                    {32767.999999999767, 32767.999999999767},
+                                    {32768.00000363565, 32768.00000119209}};
+  const double a = 8.868008125119093e-08;
+  const std::string m = refusal(polygon(ring), a);
+  EXPECT_EQ(m.rfind("ring 0 (outer) vertex 1 at (32768.000000000466, 32768) is 0.5 ulps (7.28e-12) "
+                    "from ring 0 (outer) edge 4, closer than 8",
+                    0),
+            0u)
+      << m;
+  std::vector<Point2> near_origin;
+  for (const Point2& p : ring) near_origin.push_back({p.x - 32768.0, p.y - 32768.0});
   EXPECT_EQ(refusal(polygon(near_origin), a), "");
 }
 
