@@ -186,7 +186,7 @@ void fill_all_faces(Dcel& dcel, int threads) {
   const std::uint32_t faces = dcel.face_capacity();  // new faces are quads already
   const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
   std::optional<LoopPool> pool;
-  if (resolve_threads(threads) > 1 && faces > kFillBatch) pool.emplace(resolve_threads(threads));
+  if (const int n = resolve_threads(threads); n > 1 && faces > kFillBatch) pool.emplace(n);
   std::vector<FaceFill> fills(kFillBatch);
   std::vector<std::exception_ptr> errors(kFillBatch);
   for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {

@@ -30,11 +30,11 @@
 // is kept but makes no node due. (The outcome of smooth_node is a deterministic function of
 // exactly those positions, so the due set, and the mesh, do not depend on the thread count.)
 // Without kSettled the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
-// the nodes still moved in the 20th sweep; with it, 3% are due by the 40th. A candidate is rejected
-// at its first invalid corner or first quad below the old minimum (the acceptance test needs both
-// to fail), which is again the same decision as computing everything. The angle target needs no
-// trigonometry and the scaled Jacobians use inverse edge lengths, each edge P-A inverted once per
-// candidate.
+// the nodes still moved in the 20th sweep; with it, 10% are visited in the 40th and 2% move in
+// the 55th. A candidate is rejected at its first invalid corner or first quad below the old
+// minimum (the acceptance test needs both to fail), which is again the same decision as
+// computing everything. The angle target needs no trigonometry and the scaled Jacobians use
+// inverse edge lengths, each edge P-A inverted once per candidate.
 #include "mesh/smoothing.hpp"
 
 #include <algorithm>
@@ -94,12 +94,12 @@ bool interior_link(const Dcel& dcel, NodeId n, std::vector<std::uint32_t>& out) 
 
 /// Quads at or above this scaled Jacobian are good: a move may lower the worst incident one if
 /// it stays this good (among good quads the mean is what is left to gain), and the score
-/// penalises only what is below it (docs/algorithms-fill.md §5).
+/// penalises only what is below it (docs/algorithms-fill.md, "Smoothing").
 constexpr double kGood = 0.8;
 
 /// A move gaining at most this much, in score and in worst scaled Jacobian, is kept but makes no
-/// neighbour due again (measured on the 13 shared polygons: 1e-3 loses 0.0004 of mean SJ at
-/// 1e5 quads, 1e-4 costs a third more time; docs/algorithms-fill.md §5).
+/// neighbour due again (measured on the 13 shared polygons at 1e5 quads: 1e-3 is 23% faster and
+/// loses 0.0004 of mean SJ, 6e-4 15% and 0.0002; docs/algorithms-fill.md, "Smoothing").
 constexpr double kSettled = 3e-4;
 
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at

@@ -37,6 +37,14 @@ std::string refusal(const geometry::Polygon& p, double a) {
   }
 }
 
+/// refusal() of the ring moved by (-offset, -offset): the same shape near the origin, where the
+/// doubles are denser (the precision findings must mesh there).
+std::string refusal_near_origin(const std::vector<Point2>& ring, double offset, double a) {
+  std::vector<Point2> moved;
+  for (const Point2& p : ring) moved.push_back({p.x - offset, p.y - offset});
+  return refusal(polygon(moved), a);
+}
+
 // finding-offset-area-rounding: a quadrilateral of 6e-6 (an int16 grid times 2^-32) offset by
 // 16384, where doubles are 3.6e-12 apart. The mesh was valid; the fuzzer's area check demanded
 // 1e-9 relative agreement, which boundary sub-nodes rounded to that grid cannot give. The check
@@ -151,9 +159,7 @@ TEST(MeshFuzzRegression, SlitAtTheCoordinatesPrecisionIsRefused) {
                     0),
             0u)
       << m;
-  std::vector<Point2> near_origin;
-  for (const Point2& p : ring) near_origin.push_back({p.x - 16384.0, p.y - 16384.0});
-  EXPECT_EQ(refusal(polygon(near_origin), a), "");
+  EXPECT_EQ(refusal_near_origin(ring, 16384.0, a), "");
 }
 
 // Mesh fuzzer run 10 (tests/fuzz/corpus/mesh/finding-slit-16ulps): a slit of 11.6° near 2^22, 15.8
@@ -174,9 +180,7 @@ TEST(MeshFuzzRegression, SlitOfSixteenUlpsIsRefused) {
             0u)
       << m;
   EXPECT_NE(m.find("15.8 ulps"), std::string::npos) << m;
-  std::vector<Point2> near_origin;
-  for (const Point2& p : ring) near_origin.push_back({p.x - 4194304.0, p.y - 4194304.0});
-  EXPECT_EQ(refusal(polygon(near_origin), a), "");
+  EXPECT_EQ(refusal_near_origin(ring, 4194304.0, a), "");
 }
 
 // Mesh fuzzer run 10 (tests/fuzz/corpus/mesh/finding-vertex-near-edge): a reflex vertex near 32768
@@ -197,9 +201,7 @@ TEST(MeshFuzzRegression, VertexHalfAnUlpFromAnEdgeIsRefused) {
                     0),
             0u)
       << m;
-  std::vector<Point2> near_origin;
-  for (const Point2& p : ring) near_origin.push_back({p.x - 32768.0, p.y - 32768.0});
-  EXPECT_EQ(refusal(polygon(near_origin), a), "");
+  EXPECT_EQ(refusal_near_origin(ring, 32768.0, a), "");
 }
 
 // The same wedge near the origin (doubles 1e-26 apart there) is meshed validly.
