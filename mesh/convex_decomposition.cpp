@@ -506,7 +506,12 @@ class Decomposer {
     if (!hit) return;
     HalfedgeId e = hit->halfedge;
     double s = hit->s_edge;
-    if (d_.face_of(e) != f) e = d_.twin(e), s = 1.0 - s;
+    // A bridge to a hole has both sides in f: the side the ray meets has the corner on its left.
+    const bool both_in_f = d_.face_of(e) == f && d_.face_of(d_.twin(e)) == f;
+    if (d_.face_of(e) != f ||
+        (both_in_f &&
+         geometry::orientation(d_.point(d_.origin(e)), d_.point(d_.target(e)), cv.at) < 0))
+      e = d_.twin(e), s = 1.0 - s;
     if (d_.face_of(e) != f) return;
     // The clamped target makes even pieces; in a narrow valid cone only the hit itself fits.
     if (!clamp) {

@@ -17,10 +17,14 @@ namespace {
 
 using geometry::Point2;
 
-geometry::Polygon polygon(const std::vector<Point2>& ring) {
+/// The validated polygon of an outer ring and holes.
+geometry::Polygon polygon(const std::vector<Point2>& ring,
+                          const std::vector<std::vector<Point2>>& holes = {}) {
   geometry::RawPolygon raw;
   raw.source = "<fuzz finding>";
   raw.rings.push_back({ring, std::vector<std::uint32_t>(ring.size(), 0)});
+  for (const auto& hole : holes)
+    raw.rings.push_back({hole, std::vector<std::uint32_t>(hole.size(), 0)});
   return geometry::validate(raw).polygon;
 }
 
@@ -209,6 +213,26 @@ TEST(MeshFuzzRegression, TheSameSliverNearTheOriginIsMeshed) {
   const double f = std::ldexp(1.0, -32);
   const geometry::Polygon p = polygon({{0, 0}, {-2460 * f, -1 * f}, {2659 * f, 0}, {36 * f, 0}});
   EXPECT_EQ(refusal(p, 5119 * f / 45), "");
+}
+
+// Finding of the 2026-12-17 run 11 (tests/fuzz/corpus/mesh/finding-ray-at-a-bridge): a thin
+// triangular hole joined to the outer ring by a bridge. A reflex corner sees only the bridge,
+// whose two sides both belong to its face; the ray's target was put on the far side, whose
+// wedge does not hold the corner, and decompose_convex threw "no valid chord" (exit 3). The
+// target now goes on the side that has the corner on its left.
+TEST(MeshFuzzRegression, RayThatHitsABridgeToAHole) {
+  const geometry::Polygon p = polygon({{0.0, 2.5033950805664062e-06},
+                                       {3.862194716930389e-06, 1.0747462511062622e-06},
+                                       {-1.1801254004240036e-05, -1.5253666788339615e-05},
+                                       {2.4586915969848633e-07, 4.656612873077393e-10},
+                                       {0.0, 0.0},
+                                       {-8.224975317716599e-06, -4.754401743412018e-07},
+                                       {0.0, 1.1920928955078125e-07}},
+                                      {{{8.707866072654724e-08, 1.9073486328125e-06},
+                                        {1.1995434761047363e-06, -4.656612873077393e-10},
+                                        {1.261010766029358e-06, 4.6566128730773926e-09}}});
+  for (double a : {1.775706186890602e-05, 1.775706186890602e-06, 2e-7})
+    EXPECT_EQ(refusal(p, a), "") << a;
 }
 
 }  // namespace
