@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -95,6 +96,61 @@ std::vector<bool> flat_nodes(const std::vector<Point2>& ring) {
   std::vector<bool> flat(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) flat[i] = turn_at(ring, i) < kCornerTurn;
   return flat;
+}
+
+/// Largest share of its gap to its edges by which a flat node's copy is bulged (bulged_copy).
+constexpr double kBulge = 0.6;
+
+/// v moved out along the mean outward normal of the edges p–b and b–q (counter-clockwise) by w
+/// times the least of its distances to their lines and cap: for w < 1 it stays strictly inside
+/// both lines, and within cap of where it was.
+Point2 pushed_out(const Point2& p, const Point2& b, const Point2& q, const Point2& v, double w,
+                  double cap) {
+  const double l1 = std::hypot(b.x - p.x, b.y - p.y), l2 = std::hypot(q.x - b.x, q.y - b.y);
+  if (!(l1 > 0.0) || !(l2 > 0.0)) return v;
+  const double n1x = (b.y - p.y) / l1, n1y = (p.x - b.x) / l1;
+  const double n2x = (q.y - b.y) / l2, n2y = (b.x - q.x) / l2;
+  const double d =
+      std::min({(b.x - v.x) * n1x + (b.y - v.y) * n1y, (b.x - v.x) * n2x + (b.y - v.y) * n2y, cap});
+  const double nx = n1x + n2x, ny = n1y + n2y, ln = std::hypot(nx, ny);
+  if (!(d > 0.0) || !(ln > 0.0)) return v;
+  return {v.x + w * d * nx / ln, v.y + w * d * ny / ln};
+}
+
+/// The copy of the ring scaled by t about c, with every run of flat nodes bulged out towards its
+/// side: the copy of a flat node moves out (pushed_out) by kBulge·sin(π u) of its least distance
+/// to its two edges' lines (u its place in the run, by index). A run copied flat would leave
+/// 180° corners (or, on a thin face, rungs along one side); bulged, it is a strictly convex
+/// chain, and it moves across the side only, so close neighbours keep their order.
+std::vector<Point2> bulged_copy(const std::vector<Point2>& ring, const Point2& c, double t,
+                                const std::vector<bool>& flat) {
+  const std::size_t n = ring.size();
+  std::vector<Point2> out(n);
+  // The copy of a convex face lies (1 − t)·r inside it, r the distance from c to the boundary:
+  // a push capped there cannot reach another side.
+  double r = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = {c.x + t * (ring[i].x - c.x), c.y + t * (ring[i].y - c.y)};
+    const Point2 &p = ring[i], &q = ring[(i + 1) % n];
+    const double l = std::hypot(q.x - p.x, q.y - p.y);
+    if (l > 0.0) r = std::min(r, ((q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x)) / l);
+  }
+  const double cap = (1.0 - t) * r;
+  std::size_t first = n;
+  for (std::size_t i = 0; i < n && first == n; ++i)
+    if (!flat[i]) first = i;
+  if (first == n) return out;
+  for (std::size_t k0 = first, steps = 0; steps < n;) {
+    std::size_t len = 1;
+    while (flat[(k0 + len) % n]) ++len;
+    for (std::size_t j = 1; j < len; ++j) {
+      const std::size_t i = (k0 + j) % n;
+      const double w = kBulge * std::sin(3.14159265358979 * double(j) / double(len));
+      out[i] = pushed_out(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n], out[i], w, cap);
+    }
+    k0 = (k0 + len) % n, steps += len;
+  }
+  return out;
 }
 
 /// Mean of the nodes turning by more than 10° (clearly corners, not rounded flat nodes).
@@ -189,6 +245,7 @@ FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
   for (double t : {0.5, 0.65})
     variants.push_back(inner_ring(
         ring, *c, [&](std::size_t i) { return flat[i] ? t + kFlatPush * (1.0 - t) : t; }));
+  for (double t : {0.5, 0.65}) variants.push_back(bulged_copy(ring, *c, t, flat));
   std::optional<FillPlan> best;
   double best_score = -3.0;
   for (const auto& inner : variants) {

@@ -235,5 +235,30 @@ TEST(MeshFuzzRegression, RayThatHitsABridgeToAHole) {
     EXPECT_EQ(refusal(p, a), "") << a;
 }
 
+// Findings of run 11 (tests/fuzz/corpus/mesh/finding-strip-64ulps, finding-strip-2): faces 64
+// ulps high near 32768 (doubles 3.6e-12 apart below it, 7.3e-12 above), one a strip of 72 nodes
+// between two needle tips, one a needle triangle with a flat node. Every inner copy of the ring
+// fallback either collapsed (the circles, sized by the nearest node, are a few ulps across) or
+// kept the sides' flat runs (180° corners, or a ladder whose ends cannot close), and fill_face
+// threw (exit 3). The fallback now also tries copies whose flat runs bulge out towards their
+// sides (bulged_copy). Each polygon at sizes that failed and at neighbours of them.
+TEST(MeshFuzzRegression, StripsSixtyFourUlpsHighAreFilled) {
+  const std::vector<Point2> strip = {{32768.00000005937, 32768.00000011921},
+                                     {32768.000000000466, 32767.99999994901},
+                                     {32767.999999999767, 32767.999999999767},
+                                     {32767.99999320507, 32767.999999999767},
+                                     {32767.99999357667, 32768.0},
+                                     {32768.0, 32768.0}};
+  for (double a : {1.713575329631567e-07, 1e-7, 3e-7, 1e-6})
+    EXPECT_EQ(refusal(polygon(strip), a), "") << a;
+  const std::vector<Point2> needle = {{32768.000002145534, 32767.999999999767},
+                                      {32768.0, 32768.0},
+                                      {32767.999999999767, 32767.999999999534},
+                                      {32767.999999999767, 32767.999999999767},
+                                      {32767.999999999767, 32768.00000256137}};
+  for (double a : {6.248379444203726e-08, 3e-8, 1e-7, 3e-7})
+    EXPECT_EQ(refusal(polygon(needle), a), "") << a;
+}
+
 }  // namespace
 }  // namespace quadra::mesh
