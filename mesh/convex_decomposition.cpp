@@ -95,7 +95,7 @@ class Decomposer {
 
   void run() {
     for (std::uint32_t f = 0; f < d_.face_capacity(); ++f)
-      if (!d_.is_removed(FaceId{f}) && !d_.face(FaceId{f}).inner.empty()) join_holes(FaceId{f});
+      if (!d_.is_removed(FaceId{f}) && !d_.inner_cycles(FaceId{f}).empty()) join_holes(FaceId{f});
     label_faces();
     // Fixed order: node ids; new nodes are appended, so they are visited too. A chord may end
     // at an earlier node on a rounding-level reflex piece, so passes repeat until none is left.
@@ -231,7 +231,7 @@ class Decomposer {
   // ---- holes -------------------------------------------------------------------------------
   void join_holes(FaceId f) {
     grow();
-    std::vector<HalfedgeId> holes = d_.face(f).inner;
+    std::vector<HalfedgeId> holes = d_.inner_cycles(f);
     d_.traverse_face(f, [&](HalfedgeId h) { cycle_[h.idx()] = 0; });
     for (std::size_t i = 0; i < holes.size(); ++i)
       for_cycle(holes[i], [&](HalfedgeId h) { cycle_[h.idx()] = std::uint32_t(i + 1); });

@@ -51,6 +51,7 @@ Dcel::Dcel(const Dcel& o)
       halfedges_(o.halfedges_),
       faces_(o.faces_),
       tags_(o.tags_),
+      inner_(o.inner_),
       removed_edges_(o.removed_edges_),
       removed_faces_(o.removed_faces_),
       attributes_(o.attributes_ ? o.attributes_->clone() : nullptr) {}
@@ -144,12 +145,18 @@ Dcel Dcel::from_rings(const std::vector<std::vector<Point2>>& rings,
     if (r == 0)
       d.faces_[f.idx()].halfedge = inner(0);
     else
-      d.faces_[f.idx()].inner.push_back(inner(0));
+      d.inner_[f.idx()].push_back(inner(0));
   }
   return d;
 }
 
 NodeId Dcel::add_node(Point2 p) { return new_node(p); }
+
+const std::vector<HalfedgeId>& Dcel::inner_cycles(FaceId f) const {
+  static const std::vector<HalfedgeId> none;
+  const auto it = inner_.find(f.idx());
+  return it == inner_.end() ? none : it->second;
+}
 
 namespace {
 
@@ -388,7 +395,7 @@ void Dcel::check_split_face(FaceId f, HalfedgeId ei, HalfedgeId ej) const {
            id_str(f));
   }
   // Same cycle; with holes it could be an inner one: then the marker is on the other side.
-  if (!saw_marker && !face(f).inner.empty() && !on_cycle(ei, marker))
+  if (!saw_marker && !inner_cycles(f).empty() && !on_cycle(ei, marker))
     fail("split_face: " + id_str(ei) + " and " + id_str(ej) + " lie on an inner cycle of " +
          id_str(f));
 }
@@ -426,12 +433,16 @@ HalfedgeId Dcel::connect_hole(FaceId f, HalfedgeId e_outer, HalfedgeId e_inner) 
       fail("connect_hole: " + id_str(h) + " is not a live half-edge of " + id_str(f));
   if (!on_cycle(e_outer, face(f).halfedge))
     fail("connect_hole: " + id_str(e_outer) + " is not on the outer cycle of " + id_str(f));
-  auto& inner = faces_[f.idx()].inner;
+  const auto cycles = inner_.find(f.idx());
+  if (cycles == inner_.end())
+    fail("connect_hole: " + id_str(e_inner) + " is not on an inner cycle of " + id_str(f));
+  auto& inner = cycles->second;
   auto entry =
       std::find_if(inner.begin(), inner.end(), [&](HalfedgeId i) { return on_cycle(e_inner, i); });
   if (entry == inner.end())
     fail("connect_hole: " + id_str(e_inner) + " is not on an inner cycle of " + id_str(f));
   inner.erase(entry);
+  if (inner.empty()) inner_.erase(cycles);
   const HalfedgeId po = prev(e_outer);
   const HalfedgeId pi = prev(e_inner);
   const HalfedgeId h1 = new_edge_pair();  // origin(e_outer) -> origin(e_inner)
@@ -501,9 +512,13 @@ void Dcel::remove_edge(HalfedgeId h) {
   if (node(b).halfedge == t) nodes_[b.idx()].halfedge = nh;
   Face& survivor = faces_[f1.idx()];
   if (survivor.halfedge == h) survivor.halfedge = nh;
-  Face& gone = faces_[f2.idx()];
-  survivor.inner.insert(survivor.inner.end(), gone.inner.begin(), gone.inner.end());
-  gone = Face{};
+  faces_[f2.idx()] = Face{};
+  if (const auto gone = inner_.find(f2.idx()); gone != inner_.end()) {
+    auto moved = std::move(gone->second);
+    inner_.erase(gone);
+    auto& into = inner_[f1.idx()];
+    into.insert(into.end(), moved.begin(), moved.end());
+  }
   for (HalfedgeId x : {h, t}) {
     Halfedge& r = he(x);
     r.origin = NodeId{};
@@ -544,11 +559,15 @@ void Dcel::compact() {
   }
   std::vector<Face> faces;
   faces.reserve(face_new_to_old.size());
+  std::unordered_map<std::uint32_t, std::vector<HalfedgeId>> inner;
   for (std::uint32_t old : face_new_to_old) {
-    Face fr{map_h(faces_[old].halfedge), {}};
-    for (HalfedgeId i : faces_[old].inner) fr.inner.push_back(map_h(i));
-    faces.push_back(std::move(fr));
+    if (const auto cycles = inner_.find(old); cycles != inner_.end()) {
+      auto& to = inner[std::uint32_t(faces.size())];
+      for (HalfedgeId i : cycles->second) to.push_back(map_h(i));
+    }
+    faces.push_back(Face{map_h(faces_[old].halfedge)});
   }
+  inner_ = std::move(inner);
   for (Node& n : nodes_) n.halfedge = map_h(n.halfedge);
   halfedges_ = std::move(hes);
   tags_ = std::move(tags);
@@ -666,12 +685,12 @@ std::string Dcel::check_invariants() const {
     const auto f = FaceId(i);
     if (is_removed(f)) {
       ++removed_f;
-      if (!face(f).inner.empty()) r.add(id_str(f) + ": removed but has inner cycles");
+      if (!inner_cycles(f).empty()) r.add(id_str(f) + ": removed but has inner cycles");
       continue;
     }
     walk(f, face(f).halfedge, "outer");
-    for (HalfedgeId in : face(f).inner) walk(f, in, "inner");
-    sum_inner += std::uint32_t(face(f).inner.size());
+    for (HalfedgeId in : inner_cycles(f)) walk(f, in, "inner");
+    sum_inner += std::uint32_t(inner_cycles(f).size());
   }
   if (!r.ok()) return r.first;
   if (removed_f != removed_faces_) return "removed face count is out of date";

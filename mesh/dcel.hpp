@@ -11,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "geometry/point.hpp"
@@ -38,10 +39,10 @@ struct Node {
   HalfedgeId halfedge;  ///< a half-edge whose origin is this node (invalid if isolated)
 };
 
-/// A face record: one half-edge of its outer cycle, plus one half-edge of each hole cycle.
+/// A face record: one half-edge of its outer cycle (hole cycles: Dcel::inner_cycles). Four
+/// bytes: a million faces carry no per-face vector for the few that have holes.
 struct Face {
-  HalfedgeId halfedge;            ///< a half-edge of the face's outer boundary cycle
-  std::vector<HalfedgeId> inner;  ///< one half-edge per inner (hole) cycle not yet joined
+  HalfedgeId halfedge;  ///< a half-edge of the face's outer boundary cycle
 };
 
 /// Type-erased per-element attribute storage that grows with the DCEL (pmp-style properties).
@@ -110,8 +111,10 @@ class Dcel {
   // ---- queries ---------------------------------------------------------------------------
   /// record
   [[nodiscard]] const Halfedge& halfedge(HalfedgeId h) const { return halfedges_[h.idx()]; }
-  [[nodiscard]] const Node& node(NodeId n) const { return nodes_[n.idx()]; }    ///< record
-  [[nodiscard]] const Face& face(FaceId f) const { return faces_[f.idx()]; }    ///< record
+  [[nodiscard]] const Node& node(NodeId n) const { return nodes_[n.idx()]; }  ///< record
+  [[nodiscard]] const Face& face(FaceId f) const { return faces_[f.idx()]; }  ///< record
+  /// One half-edge per inner (hole) cycle of f not yet joined (empty for nearly every face).
+  [[nodiscard]] const std::vector<HalfedgeId>& inner_cycles(FaceId f) const;
   [[nodiscard]] Point2 point(NodeId n) const { return nodes_[n.idx()].point; }  ///< coordinates
   void set_point(NodeId n, Point2 p) { nodes_[n.idx()].point = p; }             ///< move a node
   [[nodiscard]] NodeId origin(HalfedgeId h) const { return halfedges_[h.idx()].origin; }  ///< Orig
@@ -247,7 +250,8 @@ class Dcel {
   std::vector<Node> nodes_;
   std::vector<Halfedge> halfedges_;
   std::vector<Face> faces_;
-  std::vector<std::uint32_t> tags_;           // parallel to halfedges_
+  std::vector<std::uint32_t> tags_;                                   // parallel to halfedges_
+  std::unordered_map<std::uint32_t, std::vector<HalfedgeId>> inner_;  // face -> hole cycles
   std::uint32_t removed_edges_ = 0;           // removed half-edge pairs (until compact)
   std::uint32_t removed_faces_ = 0;           // removed faces (until compact)
   std::unique_ptr<AttributeSet> attributes_;  // may be null (moved-from or never used)

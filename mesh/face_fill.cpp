@@ -93,21 +93,38 @@ FillPlan choose_plan(const std::vector<Point2>& ring) {
 
 }  // namespace
 
+FillGrowth fill_growth(const FaceFill& fill) {
+  using Kind = FaceFill::Kind;
+  if (fill.kind == Kind::kStructured || fill.kind == Kind::kDeferred) {
+    const std::size_t n = fill.n, m = fill.m;
+    return {(n - 1) * (m - 1), 2 * (n * (m - 1) + m * (n - 1)), n * m - 1};
+  }
+  if (fill.kind == Kind::kNone || fill.plan.quads.empty()) return {};
+  // Euler: I interior nodes and Q quads in one face add I + Q − 1 edges.
+  const std::size_t nodes = fill.plan.points.size() - fill.plan.num_boundary,
+                    quads = fill.plan.quads.size();
+  return {nodes, 2 * (nodes + quads - 1), quads - 1};
+}
+
 FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
-                        const Attribute<HalfedgeId, std::uint32_t>& line) {
+                        const Attribute<HalfedgeId, std::uint32_t>& line, bool defer_grid) {
   FaceFill fill;
   const std::vector<Point2> ring = face_points(dcel, f);
   check_fillable(f, ring, flat_by_construction(dcel, f, line));
   if (is_strictly_convex_quad(ring)) return fill;
   if (const auto corners = structured_corners(ring)) {
+    const std::size_t nr = ring.size();
+    fill.n = ((*corners)[1] + nr - (*corners)[0]) % nr;
+    fill.m = ((*corners)[2] + nr - (*corners)[1]) % nr;
+    if (defer_grid) {
+      fill.kind = FaceFill::Kind::kDeferred;
+      return fill;
+    }
     // The structured grid goes in row by row: the general peeler's bookkeeping is not needed.
     FillPlan grid = structured_plan(ring, *corners);
     if (robust(grid)) {
-      const std::size_t nr = ring.size();
       fill.kind = FaceFill::Kind::kStructured;
       fill.plan = std::move(grid);
-      fill.n = ((*corners)[1] + nr - (*corners)[0]) % nr;
-      fill.m = ((*corners)[2] + nr - (*corners)[1]) % nr;
       return fill;
     }
   }
@@ -121,6 +138,9 @@ FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
 }
 
 void apply_face_fill(Dcel& dcel, FaceId f, const FaceFill& fill) {
+  if (fill.kind == FaceFill::Kind::kDeferred)
+    throw std::logic_error("apply_face_fill: face " + std::to_string(f.idx()) +
+                           " has a deferred grid; plan it first");
   if (fill.kind == FaceFill::Kind::kStructured)
     insert_structured_plan(dcel, f, fill.plan, fill.n, fill.m);
   else if (fill.kind == FaceFill::Kind::kPlan)

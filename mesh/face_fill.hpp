@@ -17,18 +17,31 @@ namespace quadra::mesh {
 void fill_face(Dcel& dcel, FaceId f, double a);
 
 /// What fill_face inserts into one face: nothing (it is a strictly convex quad already), a
-/// structured grid of n × m quads, or a general plan.
+/// structured grid of n × m quads, or a general plan; kDeferred is a structured patch whose grid
+/// is not computed yet (plan_face_fill with defer_grid).
 struct FaceFill {
-  enum class Kind { kNone, kStructured, kPlan } kind = Kind::kNone;  ///< which of the three
-  FillPlan plan;                                                     ///< the quads to insert
-  std::size_t n = 0, m = 0;  ///< structured: sub-edges of the first and second side
+  enum class Kind { kNone, kStructured, kPlan, kDeferred } kind = Kind::kNone;  ///< which one
+  FillPlan plan;             ///< the quads to insert
+  std::size_t n = 0, m = 0;  ///< structured or deferred: sub-edges of the first and second side
 };
+
+/// Records a fill adds to the dcel: interior nodes, half-edges, faces.
+struct FillGrowth {
+  std::size_t nodes = 0, halfedges = 0, faces = 0;  ///< counts of new records
+};
+
+/// The records apply_face_fill adds for fill; for kDeferred, those of its grid (n × m quads),
+/// which is what its plan adds unless the grid fails its exact check at the coordinates'
+/// precision and the face gets a general plan instead.
+FillGrowth fill_growth(const FaceFill& fill);
 
 /// fill_face's plan for face f, computed without changing the dcel: several threads may plan
 /// faces of one dcel at once. line = the dcel's kLineAttribute half-edge attribute (fetched
-/// once, on the calling thread, since fetching may create it). Throws as fill_face does.
+/// once, on the calling thread, since fetching may create it). With defer_grid, a structured
+/// patch gets kind kDeferred and its n, m only (the grid is made by a later call without it).
+/// Throws as fill_face does.
 FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
-                        const Attribute<HalfedgeId, std::uint32_t>& line);
+                        const Attribute<HalfedgeId, std::uint32_t>& line, bool defer_grid = false);
 
 /// Inserts a plan made by plan_face_fill for f (no other change to f since). Adds interior nodes
 /// only, so the plans of other faces stay valid.

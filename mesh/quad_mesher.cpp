@@ -174,44 +174,60 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
   }
 }
 
-/// Faces planned at once by fill_all_faces: enough to share among threads, few enough that
-/// their plans (about the size of their quads) add little to the peak memory.
+/// Structured grids planned at once by fill_all_faces: enough to share among threads, few
+/// enough that their plans (about the size of their quads) add little to the peak memory.
 constexpr std::uint32_t kFillBatch = 256;
 
-/// Fills every face left by the splitters with quads. Batch by batch, the faces' plans are made
-/// on `threads` threads (plan_face_fill reads the dcel only), then inserted one by one in face
-/// order: a plan adds interior nodes only, so the others stay valid, and the mesh is the one
+/// Fills every face left by the splitters with quads, in two passes (plan_face_fill reads the
+/// dcel only, so both run on `threads` threads):
+///  1. every face is planned except the structured patches' grids (nearly all the quads), which
+///     are only counted; the dcel then grows once, to the exact size (doubling arrays would
+///     hold up to twice the records, and a copy of the old ones while growing: peak memory);
+///  2. batch by batch, the grids are planned, then every plan is inserted in face order.
+/// A plan adds interior nodes only, so the others stay valid, and the mesh is the one
 /// face-by-face filling gives, for any thread count. An error is raised at its face, in order.
 void fill_all_faces(Dcel& dcel, int threads) {
   const std::uint32_t faces = dcel.face_capacity();  // new faces are quads already
   const auto line = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
   std::optional<LoopPool> pool;
   if (const int n = resolve_threads(threads); n > 1 && faces > kFillBatch) pool.emplace(n);
-  std::vector<FaceFill> fills(kFillBatch);
-  std::vector<std::exception_ptr> errors(kFillBatch);
-  for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {
-    check_deadline("fill_faces");
-    const std::uint32_t count = std::min(kFillBatch, faces - begin);
+  std::vector<FaceFill> fills(faces);
+  std::vector<std::exception_ptr> errors(faces);
+  // Plans fills[k] for k in [lo, hi) from `begin`; deferred grids only where `grids`.
+  auto plan_range = [&](std::uint32_t begin, std::uint32_t count, bool grids) {
     const LoopPool::Body plan = [&](std::size_t lo, std::size_t hi, std::size_t) {
-      for (std::size_t k = lo; k < hi; ++k) {
-        const FaceId f(begin + std::uint32_t(k));
-        fills[k] = FaceFill{};
-        errors[k] = nullptr;
-        if (dcel.is_removed(f)) continue;
+      for (std::size_t k = begin + lo; k < begin + hi; ++k) {
+        const FaceId f{std::uint32_t(k)};
+        if (dcel.is_removed(f) || errors[k]) continue;
+        if (grids && fills[k].kind != FaceFill::Kind::kDeferred) continue;
         try {
-          fills[k] = plan_face_fill(dcel, f, line);
+          fills[k] = plan_face_fill(dcel, f, line, !grids);
         } catch (...) {
           errors[k] = std::current_exception();
         }
       }
     };
     if (pool)
-      pool->run(count, 4, plan);
+      pool->run(count, grids ? 4 : 64, plan);
     else
       plan(0, count, 0);
-    for (std::uint32_t k = 0; k < count; ++k) {
+  };
+  check_deadline("fill_faces");
+  plan_range(0, faces, false);
+  FillGrowth total;
+  for (const FaceFill& fill : fills) {
+    const FillGrowth g = fill_growth(fill);
+    total.nodes += g.nodes, total.halfedges += g.halfedges, total.faces += g.faces;
+  }
+  dcel.reserve_more(total.nodes, total.halfedges, total.faces);
+  for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {
+    check_deadline("fill_faces");
+    const std::uint32_t count = std::min(kFillBatch, faces - begin);
+    plan_range(begin, count, true);
+    for (std::uint32_t k = begin; k < begin + count; ++k) {
       if (errors[k]) std::rethrow_exception(errors[k]);
-      if (!dcel.is_removed(FaceId(begin + k))) apply_face_fill(dcel, FaceId(begin + k), fills[k]);
+      if (!dcel.is_removed(FaceId(k))) apply_face_fill(dcel, FaceId(k), fills[k]);
+      fills[k] = FaceFill{};  // its plan's memory goes back as the dcel fills
     }
   }
 }

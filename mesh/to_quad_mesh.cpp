@@ -31,7 +31,7 @@ QuadMesh to_quad_mesh(const Dcel& dcel, const Attribute<HalfedgeId, std::uint32_
     if (size != 4)
       throw std::logic_error("to_quad_mesh: face " + std::to_string(i) + " has " +
                              std::to_string(size) + " half-edges, not 4 (not a quad)");
-    if (!dcel.face(f).inner.empty())
+    if (!dcel.inner_cycles(f).empty())
       throw std::logic_error("to_quad_mesh: face " + std::to_string(i) +
                              " still has an inner (hole) cycle, not a quad");
     const std::vector<NodeId> nodes = dcel.face_nodes(f);

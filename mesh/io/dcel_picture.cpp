@@ -116,8 +116,8 @@ void fill_faces(cairo_t* cr, const Dcel& d, const Frame& F) {
     if (d.is_removed(f)) continue;
     const Face& face = d.face(f);
     cycle_path(cr, d, F, face.halfedge);
-    for (const HalfedgeId h : face.inner) cycle_path(cr, d, F, h);
-    switch (face_size_class(d.face_size(f), face.inner.size())) {
+    for (const HalfedgeId h : d.inner_cycles(f)) cycle_path(cr, d, F, h);
+    switch (face_size_class(d.face_size(f), d.inner_cycles(f).size())) {
       case FaceSizeClass::kQuad:
         set(cr, kQuadFill);
         break;
@@ -291,7 +291,7 @@ DcelPictureCounts dcel_picture_counts(const Dcel& dcel) {
     const FaceId f(i);
     if (dcel.is_removed(f)) continue;
     ++c.faces;
-    switch (face_size_class(dcel.face_size(f), dcel.face(f).inner.size())) {
+    switch (face_size_class(dcel.face_size(f), dcel.inner_cycles(f).size())) {
       case FaceSizeClass::kQuad:
         ++c.quad_faces;
         break;

@@ -165,7 +165,7 @@ TEST(MakeBoundaryDcel, NodesTagsRingsAndInputVertices) {
   EXPECT_EQ(d.num_nodes(), c.total);
   EXPECT_EQ(d.num_edges(), c.total);
   ASSERT_EQ(d.num_faces(), 1u);
-  EXPECT_EQ(d.face(FaceId{0}).inner.size(), 1u);
+  EXPECT_EQ(d.inner_cycles(FaceId{0}).size(), 1u);
   auto ring_attr = d.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
   auto input = d.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
   std::uint32_t inputs = 0;

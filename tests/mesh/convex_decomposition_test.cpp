@@ -74,7 +74,7 @@ std::uint32_t check_decomposition(Dcel& d, double polygon_area, double a, const 
     const FaceId f{fi};
     if (d.is_removed(f)) continue;
     ++faces;
-    inner += std::uint32_t(d.face(f).inner.size());
+    inner += std::uint32_t(d.inner_cycles(f).size());
     const auto hs = d.face_halfedges(f);
     if (hs.size() % 2 != 0) ++odd;
     double twice = 0.0;

@@ -215,7 +215,7 @@ class RandomRun {
     std::uint32_t sizes = 0;
     for (std::uint32_t f = 0; f < d_.face_capacity(); ++f)
       if (!d_.is_removed(FaceId(f))) {
-        ASSERT_TRUE(d_.face(FaceId(f)).inner.empty()) << when;
+        ASSERT_TRUE(d_.inner_cycles(FaceId(f)).empty()) << when;
         sizes += d_.face_size(FaceId(f));
       }
     ASSERT_EQ(sizes, bounded) << when;

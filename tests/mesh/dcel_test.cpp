@@ -210,7 +210,7 @@ TEST(DcelHole, FromRingsAndConnectHole) {
   Dcel d = Dcel::from_rings({{{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {{1, 1}, {1, 2}, {2, 2}, {2, 1}}},
                             {{0, 1, 2, 3}, {4, 5, 6, 7}});
   ASSERT_EQ(d.check_invariants(), "");
-  EXPECT_EQ(d.face(F(0)).inner, (std::vector<HalfedgeId>{H(8)}));
+  EXPECT_EQ(d.inner_cycles(F(0)), (std::vector<HalfedgeId>{H(8)}));
   EXPECT_EQ(d.face_of(H(9)), kOuter);
   EXPECT_EQ(d.boundary_tag(H(9)), 4u);
   // split_face must refuse the hole cycle.
@@ -220,7 +220,7 @@ TEST(DcelHole, FromRingsAndConnectHole) {
   const HalfedgeId b = d.connect_hole(F(0), H(0), H(8));
   EXPECT_EQ(d.origin(b), N(0));
   EXPECT_EQ(d.target(b), N(4));
-  EXPECT_TRUE(d.face(F(0)).inner.empty());
+  EXPECT_TRUE(d.inner_cycles(F(0)).empty());
   EXPECT_EQ(d.face_size(F(0)), 10u);
   ASSERT_EQ(d.check_invariants(), "");
   // Now the face can be split across the former hole: n2 (3,3) to n6 (2,2).

@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "mesh/chord.hpp"
 #include "mesh/fill_test_util.hpp"
 
 namespace quadra::mesh {
@@ -234,6 +235,48 @@ TEST(FaceFill, ThousandRandomConvexFacesWithFlatNodes) {
     }
     if (::testing::Test::HasFatalFailure()) return;
     ++filled;
+  }
+}
+
+/// fill_growth of f's plan (deferred and not) against the records apply_face_fill adds.
+void expect_growth_is_exact(const std::vector<Point2>& ring) {
+  Dcel d = Dcel::from_rings({ring});
+  const auto line = d.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  const FaceFill deferred = plan_face_fill(d, FaceId{0}, line, true);
+  const FaceFill fill = plan_face_fill(d, FaceId{0}, line);
+  const FillGrowth g = fill_growth(fill), gd = fill_growth(deferred);
+  EXPECT_EQ(deferred.kind == FaceFill::Kind::kDeferred, fill.kind == FaceFill::Kind::kStructured);
+  EXPECT_EQ(gd.nodes, g.nodes);
+  EXPECT_EQ(gd.halfedges, g.halfedges);
+  EXPECT_EQ(gd.faces, g.faces);
+  const std::uint32_t nodes = d.node_capacity(), halfedges = d.halfedge_capacity(),
+                      faces = d.face_capacity();
+  apply_face_fill(d, FaceId{0}, fill);
+  EXPECT_EQ(d.node_capacity() - nodes, g.nodes);
+  EXPECT_EQ(d.halfedge_capacity() - halfedges, g.halfedges);
+  EXPECT_EQ(d.face_capacity() - faces, g.faces);
+}
+
+// The fill reserves the dcel from these counts (peak memory), so they must be exact.
+TEST(FaceFill, GrowthCountsTheRecordsAdded) {
+  {
+    SCOPED_TRACE("grid");
+    expect_growth_is_exact(rectangle(3.0, 2.0, 6, 4));
+  }
+  {
+    SCOPED_TRACE("quad");
+    expect_growth_is_exact({{0, 0}, {1, 0}, {1.2, 1}, {0, 0.8}});
+  }
+  for (int n : {6, 8, 10, 40, 100}) {
+    SCOPED_TRACE(std::to_string(n) + "-gon");
+    expect_growth_is_exact(regular(n));
+  }
+  std::mt19937 rng(20261217);
+  for (int k = 0; k < 200;) {
+    const auto ring = random_convex_with_flats(rng);
+    if (ring.size() < 4 || ring.size() % 2 != 0) continue;
+    SCOPED_TRACE("random " + std::to_string(k++));
+    expect_growth_is_exact(ring);
   }
 }
 

@@ -60,10 +60,10 @@ TEST(ToQuadMesh, HoleRingsFromTheRingAttribute) {
   Dcel d = Dcel::from_rings({outer, hole}, {{0, 1, 2, 3}, {0, 1, 2, 3}});
   auto ring = d.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
   const FaceId f{0};
-  ASSERT_EQ(d.face(f).inner.size(), 1u);
+  ASSERT_EQ(d.inner_cycles(f).size(), 1u);
   for (HalfedgeId h : d.face_halfedges(f)) ring[h] = ring[d.twin(h)] = 0;
   {
-    HalfedgeId h = d.face(f).inner[0];
+    HalfedgeId h = d.inner_cycles(f)[0];
     const HalfedgeId start = h;
     do {
       ring[h] = ring[d.twin(h)] = 1;
