@@ -8,11 +8,24 @@ namespace quadra::mesh {
 /// not on are refused by check_narrow_gaps.
 inline constexpr double kMinUlpsGap = 8.0;
 
-/// Throws geometry::InputError naming the vertex and the edge when a vertex of a valid polygon
-/// lies within kMinUlpsGap ulps of an edge it is not an end of: the polygon does not cross
-/// itself, but nothing fits between them (a mesh fuzzer finding: a reflex vertex near 32768
-/// half an ulp from an edge left decompose_convex without a chord). O(n log n), an rtree of
-/// the edges. Input: the validated polygon (outer ring and holes).
-void check_narrow_gaps(const geometry::Polygon& polygon);
+/// Least width, in ulps, of a slit's cone of chords where a chord from its end can land: one
+/// element (or the nearest edge ahead, if nearer) from its end. A slit of 11.6° near 4194304,
+/// 15.8 ulps wide one element from its end, left no representable chord (mesh fuzzer run 10,
+/// which 8 ulps let through); 32 leaves a margin of 2 over that finding.
+inline constexpr double kMinUlpsAtSlit = 32.0;
+
+/// Throws geometry::InputError naming the vertex and the edge when, in a valid polygon,
+///  * a vertex lies within kMinUlpsGap ulps of an edge it is not an end of: the polygon does
+///    not cross itself, but nothing fits between them (a mesh fuzzer finding: a reflex vertex
+///    near 32768 half an ulp from an edge left decompose_convex without a chord);
+///  * the end of a slit (a reflex corner of over 270°, slit angle φ) faces an edge at distance
+///    D under min(a, its edges) along its bisector, with D · sin φ under kMinUlpsAtSlit ulps:
+///    a chord from the end must leave both angles under 180°, so it lies within φ of the
+///    bisector, and where it meets that edge no double is (mesh fuzzer run 12: slits of 0.1°
+///    whose ends are 64 and 114 ulps from a wall). Slits too narrow one element from their end
+///    are check_sharp_corners' (quad_mesher.cpp).
+/// O(n log n), an rtree of the edges. Input: the validated polygon (outer ring and holes), the
+/// element size a.
+void check_narrow_gaps(const geometry::Polygon& polygon, double a);
 
 }  // namespace quadra::mesh

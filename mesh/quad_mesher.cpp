@@ -58,10 +58,6 @@ constexpr double kMinUlpsPerSize = 1024.0;
 
 /// Least height of the quads at a sharp corner, in ulps of its coordinates (check_sharp_corners).
 constexpr double kMinUlpsAtCorner = 8.0;
-/// Least width of a slit one element from its end, in ulps (check_sharp_corners): a slit of
-/// 11.6° near 4194304, 15.8 ulps wide there, left no representable chord (mesh fuzzer run 10,
-/// which 8 ulps let through); 32 leaves a margin of 2 over that finding.
-constexpr double kMinUlpsAtSlit = 32.0;
 
 /// Refuses a size at which the quads in a sharp convex corner would be only a few doubles high:
 /// the tip quad spans about min(a, incident edges) along the corner, so its height is that
@@ -148,7 +144,7 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
     throw geometry::InputError(msg.str());
   }
   check_sharp_corners(polygon, a);
-  check_narrow_gaps(polygon);
+  check_narrow_gaps(polygon, a);
   const double estimate = estimate_quads(polygon, a);
   if (estimate > double(options.max_elements)) {
     std::ostringstream msg;

@@ -260,5 +260,43 @@ TEST(MeshFuzzRegression, StripsSixtyFourUlpsHighAreFilled) {
     EXPECT_EQ(refusal(polygon(needle), a), "") << a;
 }
 
+// Findings of run 12 (tests/fuzz/corpus/mesh/finding-slit-end-near-wall-{1,2}): slits of 0.09°
+// and 0.12° whose ends lie 64 and 128 ulps from a wall, near 32768 and 4096. A chord from a
+// slit's end must stay within the slit's angle of its bisector, and where that cone meets the
+// wall it is a fraction of an ulp wide: decompose_convex found no chord (logic_error, exit 3).
+// check_narrow_gaps now refuses both, naming the vertex and the edge; near the origin they mesh.
+TEST(MeshFuzzRegression, SlitEndsNearAWallAreRefused) {
+  const std::vector<Point2> first = {{32767.999999999767, 32767.999999999767},
+                                     {32767.999999999767, 32768.000000834465},
+                                     {32768.00000000023, 32768.00000628363},
+                                     {32768.00000604568, 32768.000003845664},
+                                     {32768.00000572228, 32768.00000002235},
+                                     {32768.00000655651, 32768.00000000023},
+                                     {32768.0, 32768.000000074506},
+                                     {32768.0000057444, 32768.0},
+                                     {32768.000000085216, 32768.0}};
+  const double a1 = 5.463953129947186e-07;
+  std::string m = refusal(polygon(first), a1);
+  EXPECT_NE(m.find("ring 0 (outer) vertex 6 at (32768, 32768.000000074506): its reflex corner, "
+                   "a slit of 0.0941 degrees, ends 2.33e-10"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("from ring 0 (outer) edge 0"), std::string::npos) << m;
+  EXPECT_EQ(refusal_near_origin(first, 32768.0, a1), "");
+  const std::vector<Point2> second = {{4096.0, 4096.0},
+                                      {4096.000000954606, 4096.000000000233},
+                                      {4096.0, 4095.999999999767},
+                                      {4095.999999999767, 4096.000000000233},
+                                      {4096.0000000006985, 4096.000002387911},
+                                      {4096.0000057816505, 4096.000000013271}};
+  const double a2 = 1.4454708434641361e-06;
+  m = refusal(polygon(second), a2);
+  EXPECT_NE(m.find("vertex 0 at (4096, 4096): its reflex corner, a slit of 0.118 degrees"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("from ring 0 (outer) edge 2"), std::string::npos) << m;
+  EXPECT_EQ(refusal_near_origin(second, 4096.0, a2), "");
+}
+
 }  // namespace
 }  // namespace quadra::mesh
