@@ -4,11 +4,14 @@
 // Every plan is computed and checked exactly before the DCEL is modified.
 #include "mesh/face_fill.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/input_error.hpp"
+#include "geometry/precision.hpp"
 #include "mesh/chord.hpp"
 #include "mesh/fill_plan.hpp"
 #include "mesh/quad_templates.hpp"
@@ -62,6 +65,36 @@ void check_fillable(FaceId f, const std::vector<Point2>& ring, const std::vector
   if (turning > 3.0 * std::numbers::pi) fail(f, ring, "boundary winds more than once");
   if (reflex < n && !strict_interior_point(ring))
     fail(f, ring, "reflex node " + std::to_string(reflex) + ", face not star-shaped");
+}
+
+/// A face that no method fills and that is thinner than this many ulps of its coordinates
+/// (twice its area over its perimeter) is refused as beyond the coordinates' precision rather
+/// than reported as a bug: every fill needs interior points strictly inside it, and at a few
+/// dozen ulps across the doubles there leave no room (thin-strip stress, docs/robustness.md).
+constexpr double kMinUlpsAcross = 1024.0;
+
+/// Throws geometry::InputError, naming the face's place, if ring is thinner than kMinUlpsAcross
+/// ulps across; returns otherwise.
+void refuse_if_beyond_precision(FaceId f, const std::vector<Point2>& ring) {
+  double area2 = 0.0, perimeter = 0.0, largest = 0.0, cx = 0.0, cy = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 &p = ring[i], &q = ring[(i + 1) % ring.size()];
+    area2 += (p.x - ring[0].x) * (q.y - ring[0].y) - (q.x - ring[0].x) * (p.y - ring[0].y);
+    perimeter += std::hypot(q.x - p.x, q.y - p.y);
+    largest = std::max({largest, std::abs(p.x), std::abs(p.y)});
+    cx += p.x / double(ring.size()), cy += p.y / double(ring.size());
+  }
+  const double ulp = geometry::ulp(largest), across = std::abs(area2) / perimeter;
+  if (!(across < kMinUlpsAcross * ulp)) return;
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "the polygon is too thin near (" << cx << ", " << cy
+      << ") for the precision of its coordinates: ";
+  msg.precision(3);
+  msg << "a face of " << ring.size() << " nodes there is " << across / ulp << " ulps (" << ulp
+      << ") across, and no strictly convex quads of doubles fill it (face " << f.idx()
+      << "); move the polygon nearer the origin or use another size";
+  throw geometry::InputError(msg.str());
 }
 
 /// Below this scaled Jacobian a strictly convex quad is "numerically flat": a float check (a
@@ -131,6 +164,7 @@ FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
   try {
     fill.plan = choose_plan(ring);
   } catch (const std::logic_error& e) {
+    refuse_if_beyond_precision(f, ring);
     fail(f, ring, e.what());
   }
   fill.kind = FaceFill::Kind::kPlan;

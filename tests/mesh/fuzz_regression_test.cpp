@@ -298,5 +298,24 @@ TEST(MeshFuzzRegression, SlitEndsNearAWallAreRefused) {
   EXPECT_EQ(refusal_near_origin(second, 4096.0, a2), "");
 }
 
+// The one input of the thin-strip stress (tests/fuzz/make_thin_strips.py seed 1, case 98) that the
+// ring fallback cannot fill: a strip 64 ulps high near 2^22 whose sides have 30 and 32 segments
+// between two 0.1° tips. No fill of doubles was found; a face that thin is refused as beyond the
+// coordinates' precision (exit 1, naming its place) instead of failing as a bug. Near the origin
+// the same strip is meshed.
+TEST(MeshFuzzRegression, FaceTooThinForThePrecisionIsRefused) {
+  const std::vector<Point2> strip = {{4194304.0, 4194304.0},
+                                     {4194303.9985958217, 4194304.0},
+                                     {4194303.998562049, 4194303.9999999404},
+                                     {4194304.00005902, 4194303.9999999404}};
+  const double a = 4.680594729705188e-05;
+  const std::string m = refusal(polygon(strip), a);
+  EXPECT_NE(m.find("the polygon is too thin near (4194303.99930442"), std::string::npos) << m;
+  EXPECT_NE(m.find("ulps (9.31e-10) across, and no strictly convex quads of doubles fill it"),
+            std::string::npos)
+      << m;
+  EXPECT_EQ(refusal_near_origin(strip, 4194304.0, a), "");
+}
+
 }  // namespace
 }  // namespace quadra::mesh
