@@ -7,8 +7,7 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
-#include <tuple>
+#include <cstdint>
 #include <unordered_map>
 
 namespace quadra::mesh {
@@ -39,7 +38,8 @@ struct CycleHash {
 /// own (a quad, a centre pattern) or the union of two memoized pieces (a chord split; the
 /// pieces' quads in order, first then second, materialized only for the final plan).
 struct Candidate {
-  std::vector<PlanQuad> quads;       // own quads (empty for a split)
+  std::array<PlanQuad, kMaxTemplateNodes / 2> quads{};  // own quads (none for a split), no heap
+  std::size_t own = 0;                                  // how many of quads are set
   const Candidate* first = nullptr;  // split: the pieces, owned by the memo (stable nodes)
   const Candidate* second = nullptr;
   std::size_t count = 0;  // number of quads
@@ -54,14 +54,20 @@ struct Candidate {
       first->append_to(out);
       second->append_to(out);
     } else {
-      out.insert(out.end(), quads.begin(), quads.end());
+      out.insert(out.end(), quads.begin(), quads.begin() + std::ptrdiff_t(own));
     }
   }
 };
 
+/// Buckets reserved for the memo and the chord table of one search (no rehash in most).
+constexpr std::size_t kMemoReserve = 512;
+
 class TemplateSearch {
  public:
-  explicit TemplateSearch(const std::vector<Point2>& ring) : pts_(ring) {}
+  explicit TemplateSearch(const std::vector<Point2>& ring) : pts_(ring) {
+    memo_.reserve(kMemoReserve);  // a decagon's search visits a few hundred pieces
+    chords_.reserve(kMemoReserve);
+  }
 
   /// The best candidate of poly; the reference stays valid while the search lives.
   const Candidate& best(const Cycle& poly) {
@@ -95,7 +101,8 @@ class TemplateSearch {
       lo = std::min(lo, sj);
       sum += sj;
     }
-    c.quads.assign(quads, quads + count);
+    std::copy(quads, quads + count, c.quads.begin());
+    c.own = count;
     c.count = count;
     c.min_sj = lo;
     c.sum_sj = sum;
@@ -187,7 +194,10 @@ class TemplateSearch {
   /// the higher, shared by every piece that uses the chord so that pieces repeat exactly and the
   /// memo finds them.
   const std::array<std::uint32_t, 2>& chord_nodes(std::uint32_t a, std::uint32_t b, std::size_t m) {
-    auto [it, fresh] = chords_.try_emplace({std::min(a, b), std::max(a, b), m});
+    // Indices stay far below 2^28 (a ring of at most 10 nodes and its search's points).
+    const std::uint64_t key =
+        (std::uint64_t(std::min(a, b)) << 34) | (std::uint64_t(std::max(a, b)) << 4) | m;
+    auto [it, fresh] = chords_.try_emplace(key);
     if (fresh) {
       const Point2 p = pts_[std::min(a, b)], q = pts_[std::max(a, b)];
       for (std::size_t k = 1; k < m; ++k) {
@@ -200,8 +210,7 @@ class TemplateSearch {
 
   std::vector<Point2> pts_;
   std::unordered_map<Cycle, Candidate, CycleHash> memo_;
-  std::map<std::tuple<std::uint32_t, std::uint32_t, std::size_t>, std::array<std::uint32_t, 2>>
-      chords_;
+  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> chords_;  // (a, b, m) -> nodes
 };
 
 /// The plan of a candidate, keeping only the interior points its quads use.
