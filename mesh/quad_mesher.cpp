@@ -170,8 +170,9 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
   }
 }
 
-/// Structured grids planned at once by fill_all_faces: enough to share among threads, few
-/// enough that their plans (about the size of their quads) add little to the peak memory.
+/// Faces planned at once by each pass of fill_all_faces: enough to share among threads, few
+/// enough that the second pass's grids (about the size of their quads) add little to the peak
+/// memory, and a deadline is checked between batches.
 constexpr std::uint32_t kFillBatch = 256;
 
 /// Fills every face left by the splitters with quads, in two passes (plan_face_fill reads the
@@ -208,8 +209,10 @@ void fill_all_faces(Dcel& dcel, int threads) {
     else
       plan(0, count, 0);
   };
-  check_deadline("fill_faces");
-  plan_range(0, faces, false);
+  for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {
+    check_deadline("fill_faces");  // --time-limit: a huge face's plan alone can take seconds
+    plan_range(begin, std::min(kFillBatch, faces - begin), false);
+  }
   FillGrowth total;
   for (const FaceFill& fill : fills) {
     const FillGrowth g = fill_growth(fill);
