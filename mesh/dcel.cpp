@@ -516,6 +516,11 @@ void Dcel::remove_edge(HalfedgeId h) {
   if (const auto gone = inner_.find(f2.idx()); gone != inner_.end()) {
     auto moved = std::move(gone->second);
     inner_.erase(gone);
+    for (HalfedgeId cycle : moved) {  // the holes now lie in f1
+      HalfedgeId x = cycle;
+      do he(x).face = f1, x = next(x);
+      while (x != cycle);
+    }
     auto& into = inner_[f1.idx()];
     into.insert(into.end(), moved.begin(), moved.end());
   }

@@ -84,6 +84,7 @@ void refuse_if_beyond_precision(FaceId f, const std::vector<Point2>& ring) {
     largest = std::max({largest, std::abs(p.x), std::abs(p.y)});
     cx += p.x / double(ring.size()), cy += p.y / double(ring.size());
   }
+  if (!(perimeter > 0.0)) return;
   const double ulp = geometry::ulp(largest), across = std::abs(area2) / perimeter;
   if (!(across < kMinUlpsAcross * ulp)) return;
   std::ostringstream msg;

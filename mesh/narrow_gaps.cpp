@@ -106,7 +106,7 @@ void check_narrow_gaps(const geometry::Polygon& polygon, double a) {
     tree.query(bgi::intersects(BBox(BPoint(std::min(v.x, far.x), std::min(v.y, far.y)),
                                     BPoint(std::max(v.x, far.x), std::max(v.y, far.y)))),
                std::back_inserter(ahead));
-    double nearest = slit->reach;
+    double nearest = slit->reach, incidence = 1.0;
     Edge hit{};
     for (const auto& [box, k] : ahead) {
       const Edge e = edges[k];
@@ -114,10 +114,15 @@ void check_narrow_gaps(const geometry::Polygon& polygon, double a) {
       const std::uint32_t j = e.i, j1 = (e.i + 1) % std::uint32_t(q.size());
       if (e.ring == r && (j == i || j1 == i)) continue;  // an edge at the slit's end
       const double d = ray_distance(v, slit->dx, slit->dy, q[j], q[j1]);
-      if (d < nearest) nearest = d, hit = e;
+      if (d < nearest) {
+        // The cone's footprint along an edge met at angle β is D·sin φ / sin β.
+        const double ex = q[j1].x - q[j].x, ey = q[j1].y - q[j].y, le = std::hypot(ex, ey);
+        nearest = d, hit = e, incidence = std::abs(slit->dx * ey - slit->dy * ex) / le;
+      }
     }
     const double ulp = gap_at(v) / kMinUlpsGap;
-    if (nearest >= slit->reach || nearest * slit->sine >= kMinUlpsAtSlit * ulp) return;
+    const double footprint = nearest * slit->sine / std::max(incidence, 1e-300);
+    if (nearest >= slit->reach || footprint >= kMinUlpsAtSlit * ulp) return;
     std::ostringstream msg;
     msg.precision(17);
     msg << geometry::ring_label(r) << " vertex " << rings[r]->source_vertex[i] << " at (" << v.x
@@ -127,7 +132,7 @@ void check_narrow_gaps(const geometry::Polygon& polygon, double a) {
         << nearest << " (" << nearest / ulp << " ulps) from " << geometry::ring_label(hit.ring)
         << " edge " << rings[hit.ring]->source_edge[hit.i]
         << ": a chord from its end must lie within the slit's angle of its bisector, which is "
-        << nearest * slit->sine / ulp << " ulps wide at that edge, below " << kMinUlpsAtSlit
+        << footprint / ulp << " ulps wide at that edge, below " << kMinUlpsAtSlit
         << "; move the polygon nearer the origin or the slit's end away from the edge";
     throw geometry::InputError(msg.str());
   };

@@ -19,9 +19,10 @@ inline constexpr double kMinUlpsAtSlit = 32.0;
 ///    not cross itself, but nothing fits between them (a mesh fuzzer finding: a reflex vertex
 ///    near 32768 half an ulp from an edge left decompose_convex without a chord);
 ///  * the end of a slit (a reflex corner of over 270°, slit angle φ) faces an edge at distance
-///    D under min(a, its edges) along its bisector, with D · sin φ under kMinUlpsAtSlit ulps:
-///    a chord from the end must leave both angles under 180°, so it lies within φ of the
-///    bisector, and where it meets that edge no double is (mesh fuzzer run 12: slits of 0.1°
+///    D under min(a, its edges) along its bisector, with D · sin φ / sin β under kMinUlpsAtSlit
+///    ulps (β the angle at which the bisector meets the edge): a chord from the end must leave
+///    both angles under 180°, so it lies within φ of the bisector, and where it meets that edge
+///    no double is (mesh fuzzer run 12: slits of 0.1°
 ///    whose ends are 64 and 114 ulps from a wall). Slits too narrow one element from their end
 ///    are check_sharp_corners' (quad_mesher.cpp).
 /// O(n log n), an rtree of the edges. Input: the validated polygon (outer ring and holes), the

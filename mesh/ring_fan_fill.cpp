@@ -127,7 +127,8 @@ std::vector<Point2> bulged_copy(const std::vector<Point2>& ring, const Point2& c
   const std::size_t n = ring.size();
   std::vector<Point2> out(n);
   // The copy of a convex face lies (1 − t)·r inside it, r the distance from c to the boundary:
-  // a push capped there cannot reach another side.
+  // a push capped there cannot reach another side (on a star-shaped face it might; every
+  // variant is checked exactly anyway).
   double r = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     out[i] = {c.x + t * (ring[i].x - c.x), c.y + t * (ring[i].y - c.y)};
@@ -135,7 +136,7 @@ std::vector<Point2> bulged_copy(const std::vector<Point2>& ring, const Point2& c
     const double l = std::hypot(q.x - p.x, q.y - p.y);
     if (l > 0.0) r = std::min(r, ((q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x)) / l);
   }
-  const double cap = (1.0 - t) * r;
+  const double cap = (1.0 - t) * std::max(r, 0.0);  // no push if rounding puts c on an edge
   std::size_t first = n;
   for (std::size_t i = 0; i < n && first == n; ++i)
     if (!flat[i]) first = i;

@@ -206,6 +206,26 @@ TEST(DcelPreconditions, RemoveEdgeOnSameFaceThrows) {
   EXPECT_THROW(d.remove_edge(bridge), std::logic_error);  // face 0 on both sides
 }
 
+// Merging away the face that holds a hole moves the hole to the survivor, its half-edges too.
+TEST(DcelHole, RemoveEdgeMovesTheHoleOfTheRemovedFace) {
+  Dcel d = Dcel::from_rings(
+      {{{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {{0.2, 2.2}, {0.2, 2.8}, {0.6, 2.8}, {0.6, 2.2}}});
+  const FaceId g = d.split_face(F(0), H(0), H(4));  // diagonal n0 -> n2
+  ASSERT_EQ(d.check_invariants(), "");
+  const FaceId holder = d.inner_cycles(F(0)).empty() ? g : F(0);
+  const FaceId other = holder == g ? F(0) : g;
+  ASSERT_EQ(d.inner_cycles(holder).size(), 1u);
+  HalfedgeId chord = d.prev(H(0));  // n2 -> n0 or its twin: the chord, in one of the two faces
+  if (d.face_of(d.twin(chord)) != holder) chord = d.twin(chord);
+  ASSERT_EQ(d.face_of(chord), other);
+  d.remove_edge(chord);  // the holder is removed, other survives
+  EXPECT_TRUE(d.is_removed(holder));
+  EXPECT_EQ(d.inner_cycles(other).size(), 1u);
+  EXPECT_TRUE(d.inner_cycles(holder).empty());
+  EXPECT_EQ(d.face_of(H(8)), other);
+  EXPECT_EQ(d.check_invariants(), "");
+}
+
 TEST(DcelHole, FromRingsAndConnectHole) {
   Dcel d = Dcel::from_rings({{{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {{1, 1}, {1, 2}, {2, 2}, {2, 1}}},
                             {{0, 1, 2, 3}, {4, 5, 6, 7}});
