@@ -111,7 +111,6 @@ std::vector<QuadQuality> quad_qualities(const QuadMesh& mesh) {
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
   const double quantile = q / 100.0;
   const double n = double(v.size());
   const double virt = (n - 1.0) * quantile;
@@ -124,8 +123,14 @@ double percentile(std::vector<double> v, double q) {
     lo = std::size_t(std::floor(virt));
     hi = lo + 1;
   }
+  // Only the order statistics lo and hi are needed: O(n) selection, not a sort (NaNs, if any,
+  // would make both orders unspecified alike).
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(lo), v.end());
+  const double a = v[lo];
+  if (hi != lo)
+    std::nth_element(v.begin() + std::ptrdiff_t(lo) + 1, v.begin() + std::ptrdiff_t(hi), v.end());
+  const double b = v[hi];
   const double gamma = virt - std::floor(virt);
-  const double a = v[lo], b = v[hi];
   const double diff = b - a;
   // numpy's _lerp: a + diff·t, or b - diff·(1 - t) when t >= 0.5.
   return gamma >= 0.5 ? b - diff * (1.0 - gamma) : a + diff * gamma;
