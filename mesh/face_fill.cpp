@@ -129,10 +129,8 @@ FillPlan choose_plan(const std::vector<Point2>& ring) {
 
 FillGrowth fill_growth(const FaceFill& fill) {
   using Kind = FaceFill::Kind;
-  if (fill.kind == Kind::kStructured || fill.kind == Kind::kDeferred) {
-    const std::size_t n = fill.n, m = fill.m;
-    return {(n - 1) * (m - 1), 2 * (n * (m - 1) + m * (n - 1)), n * m - 1};
-  }
+  if (fill.kind == Kind::kStructured || fill.kind == Kind::kDeferred)
+    return structured_growth(fill.n, fill.m);
   if (fill.kind == Kind::kNone || fill.plan.quads.empty()) return {};
   // Euler: I interior nodes and Q quads in one face add I + Q − 1 edges.
   const std::size_t nodes = fill.plan.points.size() - fill.plan.num_boundary,

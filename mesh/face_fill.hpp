@@ -25,11 +25,6 @@ struct FaceFill {
   std::size_t n = 0, m = 0;  ///< structured or deferred: sub-edges of the first and second side
 };
 
-/// Records a fill adds to the dcel: interior nodes, half-edges, faces.
-struct FillGrowth {
-  std::size_t nodes = 0, halfedges = 0, faces = 0;  ///< counts of new records
-};
-
 /// The records apply_face_fill adds for fill; for kDeferred, those of its grid (n × m quads),
 /// which is what its plan adds unless the grid fails its exact check at the coordinates'
 /// precision and the face gets a general plan instead.

@@ -47,6 +47,17 @@ inline bool strictly_convex_quad(const Point2& a, const Point2& b, const Point2&
          exact_orientation(c, d, a) > 0 && exact_orientation(d, a, b) > 0;
 }
 
+/// Records a fill adds to the dcel: interior nodes, half-edges, faces.
+struct FillGrowth {
+  std::size_t nodes = 0, halfedges = 0, faces = 0;  ///< counts of new records
+};
+
+/// What a structured grid of n × m quads adds inside its face: (n − 1)(m − 1) nodes,
+/// n(m − 1) + m(n − 1) edges, n·m − 1 faces (n, m >= 1).
+[[nodiscard]] inline FillGrowth structured_growth(std::size_t n, std::size_t m) {
+  return {(n - 1) * (m - 1), 2 * (n * (m - 1) + m * (n - 1)), n * m - 1};
+}
+
 /// Scaled Jacobian (Verdict): min over corners of cross(e1, e2) / (|e1| |e2|); 1 = rectangle.
 double scaled_jacobian(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 

@@ -120,7 +120,7 @@ void check_narrow_gaps(const geometry::Polygon& polygon, double a) {
         nearest = d, hit = e, incidence = std::abs(slit->dx * ey - slit->dy * ex) / le;
       }
     }
-    const double ulp = gap_at(v) / kMinUlpsGap;
+    const double ulp = geometry::ulp(std::max(std::abs(v.x), std::abs(v.y)));
     const double footprint = nearest * slit->sine / std::max(incidence, 1e-300);
     if (nearest >= slit->reach || footprint >= kMinUlpsAtSlit * ulp) return;
     std::ostringstream msg;

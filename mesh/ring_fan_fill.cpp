@@ -125,13 +125,12 @@ Point2 pushed_out(const Point2& p, const Point2& b, const Point2& q, const Point
 std::vector<Point2> bulged_copy(const std::vector<Point2>& ring, const Point2& c, double t,
                                 const std::vector<bool>& flat) {
   const std::size_t n = ring.size();
-  std::vector<Point2> out(n);
+  std::vector<Point2> out = inner_ring(ring, c, [t](std::size_t) { return t; });
   // The copy of a convex face lies (1 − t)·r inside it, r the distance from c to the boundary:
   // a push capped there cannot reach another side (on a star-shaped face it might; every
   // variant is checked exactly anyway).
   double r = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    out[i] = {c.x + t * (ring[i].x - c.x), c.y + t * (ring[i].y - c.y)};
     const Point2 &p = ring[i], &q = ring[(i + 1) % n];
     const double l = std::hypot(q.x - p.x, q.y - p.y);
     if (l > 0.0) r = std::min(r, ((q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x)) / l);

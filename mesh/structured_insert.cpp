@@ -37,7 +37,8 @@ void insert_structured_plan(Dcel& dcel, FaceId f, const FillPlan& plan, std::siz
   const std::vector<HalfedgeId> hes = dcel.face_halfedges(f);  // hes[k] leaves plan point k
   const GridIds id(plan, n, m);
   // Exactly what the grid adds: (n-1)(m-1) nodes, n(m-1) + m(n-1) edges, nm - 1 faces.
-  dcel.reserve_more((n - 1) * (m - 1), 2 * (n * (m - 1) + m * (n - 1)), n * m - 1);
+  const FillGrowth g = structured_growth(n, m);
+  dcel.reserve_more(g.nodes, g.halfedges, g.faces);
   // right[j * n + i]: the half-edge leaving grid node (i, j) going right (+i), rows j < m; row
   // j is the bottom of strip j and, twinned, the top of strip j - 1. One flat array (peak
   // memory of a 1e6-quad grid), filled as the chords go in.
