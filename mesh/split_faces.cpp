@@ -8,9 +8,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "geometry/predicates.hpp"
@@ -18,6 +23,7 @@
 #include "mesh/deadline.hpp"
 #include "mesh/face_fill.hpp"
 #include "mesh/face_shape.hpp"
+#include "mesh/loop_pool.hpp"
 #include "mesh/needle_ladder.hpp"
 #include "mesh/splitting_cost.hpp"
 
@@ -442,31 +448,151 @@ bool unskewed_structured_patch(const Dcel& dcel, FaceId f) {
   return !((ang[0] < kSkewDeg && ang[2] < kSkewDeg) || (ang[1] < kSkewDeg && ang[3] < kSkewDeg));
 }
 
+namespace {
+
+/// A face's best diagonal splitter, computed ahead of its turn: the face's shape is taken when
+/// the face is pushed (no later step changes a face still on the stack: every split works
+/// inside the popped face), so the result is the one the depth-first loop would compute.
+struct Lookahead {
+  FaceShape shape;
+  std::optional<Candidate> best;
+  std::atomic<int> state{kQueued};
+  static constexpr int kQueued = 0, kClaimed = 1, kDone = 2;
+};
+
+/// One helper thread that computes best_diagonal for faces waiting on split_faces' stack,
+/// newest first (the order the loop will want them), while the loop works on the face on top.
+/// The loop claims a face the helper has not started and computes it itself; it waits only for
+/// a face the helper is computing. best_diagonal is a pure function of the shape, so the mesh
+/// is the same with or without the helper.
+class DiagonalHelper {
+ public:
+  DiagonalHelper(double a, const CostWeights& w) : a_(a), w_(w), thread_([this] { work(); }) {}
+  DiagonalHelper(const DiagonalHelper&) = delete;
+  DiagonalHelper& operator=(const DiagonalHelper&) = delete;
+  ~DiagonalHelper() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+
+  /// Queues a face (its shape moved in); the returned entry stays valid until taken.
+  std::shared_ptr<Lookahead> submit(FaceShape shape) {
+    auto job = std::make_shared<Lookahead>();
+    job->shape = std::move(shape);
+    {
+      const std::lock_guard lock(mutex_);
+      queue_.push_back(job);
+    }
+    wake_.notify_one();
+    return job;
+  }
+
+  /// The best diagonal of the job's face: the helper's result, or computed here if the helper
+  /// has not started it.
+  std::optional<Candidate> take(Lookahead& job) {
+    int expected = Lookahead::kQueued;
+    if (job.state.compare_exchange_strong(expected, Lookahead::kClaimed)) {
+      job.best = best_diagonal(job.shape, a_, w_);
+      return job.best;
+    }
+    for (int s; (s = job.state.load(std::memory_order_acquire)) != Lookahead::kDone;)
+      job.state.wait(s, std::memory_order_acquire);
+    return job.best;
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      std::shared_ptr<Lookahead> job;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+        if (stop_) return;
+        job = std::move(queue_.back());
+        queue_.pop_back();
+      }
+      int expected = Lookahead::kQueued;
+      if (!job->state.compare_exchange_strong(expected, Lookahead::kClaimed)) continue;
+      // A face the Y splitter takes needs no diagonal (the loop then never asks).
+      if (!y_splitter(job->shape, a_)) job->best = best_diagonal(job->shape, a_, w_);
+      job->state.store(Lookahead::kDone, std::memory_order_release);
+      job->state.notify_one();
+    }
+  }
+
+  double a_;
+  CostWeights w_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  std::vector<std::shared_ptr<Lookahead>> queue_;  // newest last
+  std::thread thread_;
+};
+
+/// A face on split_faces' stack: either to be looked at from scratch, known to be left alone
+/// (small or an unskewed structured patch), or with its shape (and best diagonal) ahead.
+struct Pending {
+  FaceId face;
+  bool leave = false;
+  std::shared_ptr<Lookahead> ahead;
+  explicit Pending(FaceId f, bool leave_alone = false, std::shared_ptr<Lookahead> a = nullptr)
+      : face(f), leave(leave_alone), ahead(std::move(a)) {}
+};
+
+}  // namespace
+
 void split_faces(Dcel& dcel, const MeshOptions& options) {
-  std::vector<FaceId> work;
-  for (std::uint32_t k = 0; k < dcel.face_capacity(); ++k)
-    if (!dcel.is_removed(FaceId(k))) work.push_back(FaceId(k));
+  std::vector<Pending> work;
+  // The helper pays off only with a second core to run on.
+  std::optional<DiagonalHelper> helper;
+  if (resolve_threads(options.threads) > 1) helper.emplace(options.size, options.weights);
+  // A face pushed below the top: with a helper, decided now whether it is left alone, else
+  // its shape queued for the helper.
+  auto push_later = [&](FaceId g) {
+    if (!helper) {
+      work.emplace_back(g);
+    } else if (dcel.face_size(g) <= kTemplateLimit || unskewed_structured_patch(dcel, g)) {
+      work.emplace_back(g, true);
+    } else {
+      work.emplace_back(g, false, helper->submit(face_shape(dcel, g)));
+    }
+  };
+  for (std::uint32_t k = dcel.face_capacity(); k-- > 0;)
+    if (!dcel.is_removed(FaceId(k))) push_later(FaceId(k));
   // Depth-first in a fixed order: deterministic.
-  std::reverse(work.begin(), work.end());
   for (std::uint32_t step = 0; !work.empty(); ++step) {
     if ((step & 63) == 0) check_deadline("split_faces");
-    const FaceId f = work.back();
+    const Pending top = std::move(work.back());
     work.pop_back();
-    if (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)) continue;
-    const FaceShape s = face_shape(dcel, f);
+    const FaceId f = top.face;
+    if (top.leave) continue;
+    if (!top.ahead && (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)))
+      continue;
+    // The helper may be reading the queued shape still: shared, read only.
+    std::optional<FaceShape> own;
+    if (!top.ahead) own = face_shape(dcel, f);
+    const FaceShape& s = top.ahead ? top.ahead->shape : *own;
     if (cut_needle(dcel, f, s, options.size)) {
-      work.push_back(f);
+      work.emplace_back(f);
       continue;
     }
     if (const auto y = y_splitter(s, options.size)) {
-      for (FaceId g : apply_y(dcel, f, s, *y)) work.push_back(g);
+      const auto pieces = apply_y(dcel, f, s, *y);
+      push_later(pieces[0]);
+      push_later(pieces[1]);
+      work.emplace_back(pieces[2]);
       continue;
     }
-    const auto c = best_diagonal(s, options.size, options.weights);
+    const auto c =
+        top.ahead ? helper->take(*top.ahead) : best_diagonal(s, options.size, options.weights);
     if (!c) continue;  // fill_face's fallback handles any convex face
     const FaceId g = add_chord(dcel, f, s.halfedges[c->i], s.halfedges[c->j], c->m);
-    work.push_back(g);
-    work.push_back(f);
+    push_later(g);
+    work.emplace_back(f);
   }
 }
 
