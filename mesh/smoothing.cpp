@@ -5,7 +5,7 @@
 //    diagonal neighbours, CCW), rotate P about V onto the bisector of the link angle at V; T_a is
 //    the mean of these rotated positions;
 //  * target T_l: the mean of the edge neighbours (plain Laplacian).
-//  * an ascent step on the incident quads' score, by central differences.
+//  * an ascent step on the incident quads' score, by forward differences.
 // Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
 // if every incident quad stays strictly convex (exact orientation of all corners) and either
 // their summed score rises while their worst scaled Jacobian stays at least min(old worst, kGood),
@@ -121,12 +121,13 @@ struct LocalQuality {
 struct FixedPart {
   double sj_b;
   double inv_ab, inv_bc;
+  Point2 ab, cb;  // B − A and B − C
 };
 
 /// Scratch vectors of one thread's node visits (prepare / local_quality, angle_target).
 struct Scratch {
   std::vector<FixedPart> fixed;  // per incident quad: the parts not depending on the node
-  std::vector<Point2> link;      // link ring coordinates
+  std::vector<Point2> link;      // link ring coordinates (gathered by prepare, once per visit)
   std::vector<Point2> unit;      // unit link edges
 };
 
@@ -297,18 +298,23 @@ class Smoother {
     return detail::exact_orientation_cgal(prev, corner, next) > 0;
   }
 
-  /// Fills s.fixed for the wedges ws; false if a far corner is not a strict left turn (then no
-  /// position of the node makes its quads valid).
+  /// Gathers the ring's coordinates into s.link and fills s.fixed for the wedges ws (what
+  /// local_quality and angle_target read, contiguous); false if a far corner is not a strict left
+  /// turn (then no position of the node makes its quads valid).
   bool prepare(const Fan& ws, Scratch& s) const {
+    s.link.clear();
+    for (std::size_t k = 0; k < 2 * ws.size(); ++k) s.link.push_back(pos_[ws.link[k]]);
     s.fixed.clear();
+    const std::size_t nl = s.link.size();
     for (std::size_t j = 0; j < ws.size(); ++j) {
-      const Point2 &a = pos_[ws.a(j)], &b = pos_[ws.b(j)], &c = pos_[ws.c(j)];
+      const Point2 &a = s.link[2 * j], &b = s.link[2 * j + 1],
+                   &c = s.link[2 * j + 2 == nl ? 0 : 2 * j + 2];
       const double ax = c.x - b.x, ay = c.y - b.y, bx = a.x - b.x, by = a.y - b.y;
       const double left = ax * by, right = ay * bx;
       if (!left_turn(left, right, a, b, c)) return false;  // also: A != B and B != C
       const double inv_bc = 1.0 / std::sqrt(ax * ax + ay * ay);
       const double inv_ab = 1.0 / std::sqrt(bx * bx + by * by);
-      s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc});
+      s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc, {-bx, -by}, {-ax, -ay}});
     }
     return true;
   }
@@ -325,29 +331,27 @@ class Smoother {
     LocalQuality q;
     constexpr LocalQuality kInvalid{false, -2.0, 0.0};
     const std::size_t nw = ws.size();
-    auto inv_len = [&](std::size_t j) {  // 1 / |P - A_j|
-      const Point2& a = pos_[ws.a(j)];
-      const double dx = a.x - p.x, dy = a.y - p.y;
-      return 1.0 / std::sqrt(dx * dx + dy * dy);
-    };
-    const double r0 = inv_len(0);
-    double ra = r0;
+    const Point2* link = s.link.data();
+    // d = A − P for the quad's first edge neighbour A; C_j is A_{j+1}, so each is computed once
+    // (P − A is −d exactly: negation is exact).
+    const double d0x = link[0].x - p.x, d0y = link[0].y - p.y;
+    const double r0 = 1.0 / std::sqrt(d0x * d0x + d0y * d0y);
+    double ra = r0, pax = d0x, pay = d0y;
     for (std::size_t j = 0; j < nw; ++j) {
-      const Point2 &a = pos_[ws.a(j)], &b = pos_[ws.b(j)], &c = pos_[ws.c(j)];
+      const Point2 &a = link[2 * j], &b = link[2 * j + 1];
+      const Point2& c = link[j + 1 == nw ? 0 : 2 * j + 2];
+      const FixedPart& fx = s.fixed[j];
+      const double pcx = j + 1 == nw ? d0x : c.x - p.x, pcy = j + 1 == nw ? d0y : c.y - p.y;
       // corner P: next A, prev C
-      const double pax = a.x - p.x, pay = a.y - p.y, pcx = c.x - p.x, pcy = c.y - p.y;
       const double pl = pax * pcy, pr = pay * pcx;
       if (!left_turn(pl, pr, c, p, a)) return kInvalid;
       // corner A: next B, prev P
-      const double abx = b.x - a.x, aby = b.y - a.y, apx = p.x - a.x, apy = p.y - a.y;
-      const double al = abx * apy, ar = aby * apx;
+      const double al = fx.ab.x * -pay, ar = fx.ab.y * -pax;
       if (!left_turn(al, ar, p, a, b)) return kInvalid;
       // corner C: next P, prev B
-      const double cpx = p.x - c.x, cpy = p.y - c.y, cbx = b.x - c.x, cby = b.y - c.y;
-      const double cl = cpx * cby, cr = cpy * cbx;
+      const double cl = -pcx * fx.cb.y, cr = -pcy * fx.cb.x;
       if (!left_turn(cl, cr, b, c, p)) return kInvalid;
-      const FixedPart& fx = s.fixed[j];
-      const double rc = j + 1 == nw ? r0 : inv_len(j + 1);  // C_j is A_{j+1}
+      const double rc = j + 1 == nw ? r0 : 1.0 / std::sqrt(pcx * pcx + pcy * pcy);
       const double sj_p = (pl - pr) * ra * rc;
       const double sj_a = (al - ar) * fx.inv_ab * ra;
       const double sj_c = (cl - cr) * rc * fx.inv_bc;
@@ -357,6 +361,7 @@ class Smoother {
       q.sum_sj += sj;
       q.score += quad_score(sj);
       ra = rc;
+      pax = pcx, pay = pcy;
     }
     return q;
   }
@@ -366,11 +371,9 @@ class Smoother {
   /// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
   /// one (flipped if P lies outside that angle, as the rotation by half the angle difference
   /// would put it).
-  Point2 angle_target(const Point2& p, const Fan& ws, Scratch& s) const {
+  Point2 angle_target(const Point2& p, Scratch& s) const {
     std::vector<Point2>& link = s.link;
     std::vector<Point2>& unit = s.unit;
-    link.clear();
-    for (std::size_t j = 0; j < 2 * ws.size(); ++j) link.push_back(pos_[ws.link[j]]);
     const std::size_t n = link.size();
     unit.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -434,8 +437,10 @@ class Smoother {
   /// Objective of the ascent step: the score (invalid: far below any valid one).
   static double objective(const LocalQuality& q) { return q.valid ? q.score : -1e9; }
 
-  /// Ascent direction of the objective by central differences, scaled to the local edge length.
-  Point2 ascent_target(const Point2& p, const Fan& ws, const Scratch& s) const {
+  /// Ascent direction of the objective by forward differences from old (the quality at p),
+  /// scaled to the local edge length.
+  Point2 ascent_target(const Point2& p, const LocalQuality& old, const Fan& ws,
+                       const Scratch& s) const {
     double len = 0.0;
     for (std::size_t j = 0; j < ws.size(); ++j) {
       const double dx = pos_[ws.a(j)].x - p.x, dy = pos_[ws.a(j)].y - p.y;
@@ -446,7 +451,11 @@ class Smoother {
     auto f = [&](double dx, double dy) {
       return objective(local_quality({p.x + dx, p.y + dy}, ws, s));
     };
-    const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
+    // Forward differences from the score at p (old, already known): two evaluations instead
+    // of central differences' four, for a step of 0.2·len that h = 1e-4·len hardly tilts
+    // (measured on the shared polygons: 5% fewer evaluations, the same quality).
+    const double f0 = objective(old);
+    const double gx = f(h, 0) - f0, gy = f(0, h) - f0, g = std::hypot(gx, gy);
     if (!(g > 0.0)) return p;
     return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
   }
@@ -489,8 +498,8 @@ class Smoother {
       }
       return false;
     };
-    if (!try_towards(angle_target(p, ws, s)) && !try_towards(laplacian_target(ws)))
-      try_towards(ascent_target(p, ws, s));
+    if (!try_towards(angle_target(p, s)) && !try_towards(laplacian_target(ws)))
+      try_towards(ascent_target(p, old, ws, s));
     return outcome;
   }
 
