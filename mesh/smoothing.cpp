@@ -5,7 +5,7 @@
 //    diagonal neighbours, CCW), rotate P about V onto the bisector of the link angle at V; T_a is
 //    the mean of these rotated positions;
 //  * target T_l: the mean of the edge neighbours (plain Laplacian).
-//  * an ascent step on the incident quads' score, by forward differences.
+//  * an ascent step on the incident quads' score, by central differences.
 // Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
 // if every incident quad stays strictly convex (exact orientation of all corners) and either
 // their summed score rises while their worst scaled Jacobian stays at least min(old worst, kGood),
@@ -378,9 +378,11 @@ class Smoother {
     unit.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Point2 &v = link[i], &vp = link[i + 1 == n ? 0 : i + 1];
-      const double ex = vp.x - v.x, ey = vp.y - v.y, l = std::sqrt(ex * ex + ey * ey);
-      unit[i] = {ex / l, ey / l};
+      const double ex = vp.x - v.x, ey = vp.y - v.y, inv = 1.0 / std::sqrt(ex * ex + ey * ey);
+      unit[i] = {ex * inv, ey * inv};
     }
+    // Square roots and divisions are most of this loop's cost: the bisector w is left
+    // unnormalised and |P − V|·w/|w| taken as sqrt(|P − V|² / |w|²)·w (one of each per vertex).
     Point2 t{0.0, 0.0};
     for (std::size_t i = 0; i < n; ++i) {
       const Point2& v = link[i];
@@ -392,20 +394,19 @@ class Smoother {
       if (dt < 0.0) {
         // Obtuse to reflex: the left normal of ep − em (well conditioned near 180°, where
         // ep + em cancels); it is on the left of ep since ep·(ep − em) = 1 − dt > 0.
-        const double dx = ep.x - em.x, dy = ep.y - em.y, dl = std::sqrt(dx * dx + dy * dy);
-        w = {-dy / dl, dx / dl};
+        w = {em.y - ep.y, ep.x - em.x};
       } else {
-        const double bx = ep.x + em.x, by = ep.y + em.y, bl = std::sqrt(bx * bx + by * by);
-        w = cr >= 0.0 ? Point2{bx / bl, by / bl} : Point2{-bx / bl, -by / bl};
+        const double bx = ep.x + em.x, by = ep.y + em.y;
+        w = cr >= 0.0 ? Point2{bx, by} : Point2{-bx, -by};
       }
       // P inside the angle from ep counter-clockwise to em: a_plus <= alpha.
       const double cu = ep.x * uy - ep.y * ux;  // ep x u
       const double ue = ux * em.y - uy * em.x;  // u x em
       const bool inside = cr >= 0.0 ? (cu >= 0.0 && ue >= 0.0) : (cu >= 0.0 || ue >= 0.0);
       if (!inside) w = {-w.x, -w.y};
-      const double r = std::sqrt(ux * ux + uy * uy);
-      t.x += v.x + r * w.x;
-      t.y += v.y + r * w.y;
+      const double k = std::sqrt((ux * ux + uy * uy) / (w.x * w.x + w.y * w.y));
+      t.x += v.x + k * w.x;
+      t.y += v.y + k * w.y;
     }
     return {t.x / double(n), t.y / double(n)};
   }
@@ -437,10 +438,10 @@ class Smoother {
   /// Objective of the ascent step: the score (invalid: far below any valid one).
   static double objective(const LocalQuality& q) { return q.valid ? q.score : -1e9; }
 
-  /// Ascent direction of the objective by forward differences from old (the quality at p),
-  /// scaled to the local edge length.
-  Point2 ascent_target(const Point2& p, const LocalQuality& old, const Fan& ws,
-                       const Scratch& s) const {
+  /// Ascent direction of the objective by central differences, scaled to the local edge length.
+  /// (Forward differences from the known score at p save two of the four evaluations, 5% of
+  /// smoothing's, but the changed steps cost norway 0.013 of p01 at 1e4 quads, below Gmsh's.)
+  Point2 ascent_target(const Point2& p, const Fan& ws, const Scratch& s) const {
     double len = 0.0;
     for (std::size_t j = 0; j < ws.size(); ++j) {
       const double dx = pos_[ws.a(j)].x - p.x, dy = pos_[ws.a(j)].y - p.y;
@@ -451,11 +452,7 @@ class Smoother {
     auto f = [&](double dx, double dy) {
       return objective(local_quality({p.x + dx, p.y + dy}, ws, s));
     };
-    // Forward differences from the score at p (old, already known): two evaluations instead
-    // of central differences' four, for a step of 0.2·len that h = 1e-4·len hardly tilts
-    // (measured on the shared polygons: 5% fewer evaluations, the same quality).
-    const double f0 = objective(old);
-    const double gx = f(h, 0) - f0, gy = f(0, h) - f0, g = std::hypot(gx, gy);
+    const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
     if (!(g > 0.0)) return p;
     return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
   }
@@ -499,7 +496,7 @@ class Smoother {
       return false;
     };
     if (!try_towards(angle_target(p, s)) && !try_towards(laplacian_target(ws)))
-      try_towards(ascent_target(p, old, ws, s));
+      try_towards(ascent_target(p, ws, s));
     return outcome;
   }
 

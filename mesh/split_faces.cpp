@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -512,8 +513,8 @@ class DiagonalHelper {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
         if (stop_) return;
-        job = std::move(queue_.back());
-        queue_.pop_back();
+        job = std::move(queue_.front());
+        queue_.pop_front();
       }
       int expected = Lookahead::kQueued;
       if (!job->state.compare_exchange_strong(expected, Lookahead::kClaimed)) continue;
@@ -529,7 +530,7 @@ class DiagonalHelper {
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
-  std::vector<std::shared_ptr<Lookahead>> queue_;  // newest last
+  std::deque<std::shared_ptr<Lookahead>> queue_;  // oldest (deepest in the stack) first
   std::thread thread_;
 };
 
