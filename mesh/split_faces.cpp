@@ -8,15 +8,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
-#include <memory>
-#include <mutex>
 #include <numbers>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "geometry/predicates.hpp"
@@ -451,149 +445,97 @@ bool unskewed_structured_patch(const Dcel& dcel, FaceId f) {
 
 namespace {
 
-/// A face's best diagonal splitter, computed ahead of its turn: the face's shape is taken when
-/// the face is pushed (no later step changes a face still on the stack: every split works
-/// inside the popped face), so the result is the one the depth-first loop would compute.
-struct Lookahead {
+/// What split_faces does with one face, decided from the face alone (so faces are planned in
+/// parallel): leave it (small, or an unskewed structured patch), try a needle cut first (applied
+/// in order, the rest decided then), a Y splitter, a diagonal one, or nothing (no valid chord:
+/// the fill's fallback takes the face).
+struct FacePlan {
+  enum class Kind { kLeave, kNeedle, kY, kDiagonal, kNone } kind = Kind::kLeave;
   FaceShape shape;
-  std::optional<Candidate> best;
-  std::atomic<int> state{kQueued};
-  static constexpr int kQueued = 0, kClaimed = 1, kDone = 2;
+  YSplit y;
+  Candidate diagonal;
 };
 
-/// One helper thread that computes best_diagonal for faces waiting on split_faces' stack,
-/// newest first (the order the loop will want them), while the loop works on the face on top.
-/// The loop claims a face the helper has not started and computes it itself; it waits only for
-/// a face the helper is computing. best_diagonal is a pure function of the shape, so the mesh
-/// is the same with or without the helper.
-class DiagonalHelper {
- public:
-  DiagonalHelper(double a, const CostWeights& w) : a_(a), w_(w), thread_([this] { work(); }) {}
-  DiagonalHelper(const DiagonalHelper&) = delete;
-  DiagonalHelper& operator=(const DiagonalHelper&) = delete;
-  ~DiagonalHelper() {
-    {
-      const std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_one();
-    thread_.join();
+/// Whether some corner of the face is sharp enough for cut_needle to look at (its own test).
+bool has_needle_corner(const FaceShape& s) {
+  return std::any_of(s.corners.begin(), s.corners.end(),
+                     [&](std::uint32_t c) { return s.angle[c] < kNeedleDeg; });
+}
+
+/// The Y or diagonal part of a plan (after any needle cut was tried).
+void plan_splitter(FacePlan& plan, const MeshOptions& options) {
+  if (const auto y = y_splitter(plan.shape, options.size)) {
+    plan.kind = FacePlan::Kind::kY, plan.y = *y;
+  } else if (const auto c = best_diagonal(plan.shape, options.size, options.weights)) {
+    plan.kind = FacePlan::Kind::kDiagonal, plan.diagonal = *c;
+  } else {
+    plan.kind = FacePlan::Kind::kNone;
   }
+}
 
-  /// Queues a face (its shape moved in); the returned entry stays valid until taken.
-  std::shared_ptr<Lookahead> submit(FaceShape shape) {
-    auto job = std::make_shared<Lookahead>();
-    job->shape = std::move(shape);
-    {
-      const std::lock_guard lock(mutex_);
-      queue_.push_back(job);
-    }
-    wake_.notify_one();
-    return job;
+/// The plan of face f; reads the dcel only.
+FacePlan plan_face(Dcel& dcel, FaceId f, const MeshOptions& options) {
+  FacePlan plan;
+  if (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)) return plan;
+  plan.shape = face_shape(dcel, f);
+  if (has_needle_corner(plan.shape)) {
+    plan.kind = FacePlan::Kind::kNeedle;
+    return plan;
   }
+  plan_splitter(plan, options);
+  return plan;
+}
 
-  /// The best diagonal of the job's face: the helper's result, or computed here if the helper
-  /// has not started it.
-  std::optional<Candidate> take(Lookahead& job) {
-    int expected = Lookahead::kQueued;
-    if (job.state.compare_exchange_strong(expected, Lookahead::kClaimed)) {
-      job.best = best_diagonal(job.shape, a_, w_);
-      return job.best;
+/// Carries out the plan of face f, appending the faces to split further to next.
+void apply_plan(Dcel& dcel, FaceId f, FacePlan& plan, const MeshOptions& options,
+                std::vector<FaceId>& next) {
+  if (plan.kind == FacePlan::Kind::kNeedle) {
+    if (cut_needle(dcel, f, plan.shape, options.size)) {
+      next.push_back(f);  // the rest of the face, beyond the ladder
+      return;
     }
-    for (int s; (s = job.state.load(std::memory_order_acquire)) != Lookahead::kDone;)
-      job.state.wait(s, std::memory_order_acquire);
-    return job.best;
+    plan_splitter(plan, options);
   }
-
- private:
-  void work() {
-    for (;;) {
-      std::shared_ptr<Lookahead> job;
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
-        if (stop_) return;
-        job = std::move(queue_.front());
-        queue_.pop_front();
-      }
-      int expected = Lookahead::kQueued;
-      if (!job->state.compare_exchange_strong(expected, Lookahead::kClaimed)) continue;
-      // A face the Y splitter takes needs no diagonal (the loop then never asks).
-      if (!y_splitter(job->shape, a_)) job->best = best_diagonal(job->shape, a_, w_);
-      job->state.store(Lookahead::kDone, std::memory_order_release);
-      job->state.notify_one();
-    }
+  if (plan.kind == FacePlan::Kind::kY) {
+    for (FaceId g : apply_y(dcel, f, plan.shape, plan.y)) next.push_back(g);
+  } else if (plan.kind == FacePlan::Kind::kDiagonal) {
+    const FaceShape& s = plan.shape;
+    const Candidate& c = plan.diagonal;
+    next.push_back(f);
+    next.push_back(add_chord(dcel, f, s.halfedges[c.i], s.halfedges[c.j], c.m));
   }
-
-  double a_;
-  CostWeights w_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool stop_ = false;
-  std::deque<std::shared_ptr<Lookahead>> queue_;  // oldest (deepest in the stack) first
-  std::thread thread_;
-};
-
-/// A face on split_faces' stack: either to be looked at from scratch, known to be left alone
-/// (small or an unskewed structured patch), or with its shape (and best diagonal) ahead.
-struct Pending {
-  FaceId face;
-  bool leave = false;
-  std::shared_ptr<Lookahead> ahead;
-  explicit Pending(FaceId f, bool leave_alone = false, std::shared_ptr<Lookahead> a = nullptr)
-      : face(f), leave(leave_alone), ahead(std::move(a)) {}
-};
+}
 
 }  // namespace
 
 void split_faces(Dcel& dcel, const MeshOptions& options) {
-  std::vector<Pending> work;
-  // The helper pays off only with a second core to run on.
-  std::optional<DiagonalHelper> helper;
-  if (resolve_threads(options.threads) > 1) helper.emplace(options.size, options.weights);
-  // A face pushed below the top: with a helper, decided now whether it is left alone, else
-  // its shape queued for the helper.
-  auto push_later = [&](FaceId g) {
-    if (!helper) {
-      work.emplace_back(g);
-    } else if (dcel.face_size(g) <= kTemplateLimit || unskewed_structured_patch(dcel, g)) {
-      work.emplace_back(g, true);
-    } else {
-      work.emplace_back(g, false, helper->submit(face_shape(dcel, g)));
+  // Wave by wave: every face of a wave is planned (in parallel: a plan reads the dcel only),
+  // then the plans are applied in wave order, whose pieces make the next wave. The order of
+  // the dcel's changes, hence the mesh, does not depend on the thread count.
+  (void)dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);  // exists before reads
+  const int threads = resolve_threads(options.threads);
+  std::optional<LoopPool> pool;
+  if (threads > 1) pool.emplace(threads);
+  std::vector<FaceId> wave, next;
+  for (std::uint32_t k = 0; k < dcel.face_capacity(); ++k)
+    if (!dcel.is_removed(FaceId(k))) wave.push_back(FaceId(k));
+  std::vector<FacePlan> plans;
+  while (!wave.empty()) {
+    check_deadline("split_faces");
+    plans.assign(wave.size(), FacePlan{});
+    const LoopPool::Body plan_all = [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) plans[i] = plan_face(dcel, wave[i], options);
+    };
+    if (pool && wave.size() > 1)
+      pool->run(wave.size(), 1, plan_all);
+    else
+      plan_all(0, wave.size(), 0);
+    next.clear();
+    for (std::size_t i = 0; i < wave.size(); ++i) {
+      if ((i & 255) == 255) check_deadline("split_faces");
+      apply_plan(dcel, wave[i], plans[i], options, next);
     }
-  };
-  for (std::uint32_t k = dcel.face_capacity(); k-- > 0;)
-    if (!dcel.is_removed(FaceId(k))) push_later(FaceId(k));
-  // Depth-first in a fixed order: deterministic.
-  for (std::uint32_t step = 0; !work.empty(); ++step) {
-    if ((step & 63) == 0) check_deadline("split_faces");
-    const Pending top = std::move(work.back());
-    work.pop_back();
-    const FaceId f = top.face;
-    if (top.leave) continue;
-    if (!top.ahead && (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)))
-      continue;
-    // The helper may be reading the queued shape still: shared, read only.
-    std::optional<FaceShape> own;
-    if (!top.ahead) own = face_shape(dcel, f);
-    const FaceShape& s = top.ahead ? top.ahead->shape : *own;
-    if (cut_needle(dcel, f, s, options.size)) {
-      work.emplace_back(f);
-      continue;
-    }
-    if (const auto y = y_splitter(s, options.size)) {
-      const auto pieces = apply_y(dcel, f, s, *y);
-      push_later(pieces[0]);
-      push_later(pieces[1]);
-      work.emplace_back(pieces[2]);
-      continue;
-    }
-    const auto c =
-        top.ahead ? helper->take(*top.ahead) : best_diagonal(s, options.size, options.weights);
-    if (!c) continue;  // fill_face's fallback handles any convex face
-    const FaceId g = add_chord(dcel, f, s.halfedges[c->i], s.halfedges[c->j], c->m);
-    push_later(g);
-    work.emplace_back(f);
+    wave.swap(next);
   }
 }
 
