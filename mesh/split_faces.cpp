@@ -4,6 +4,8 @@
 // (4 corners, matching opposite counts: a grid fills it). A triangle-like face whose side counts
 // satisfy the triangle inequality gets a Y splitter (three structured patches around a centre);
 // otherwise the cheapest diagonal splitter among rays from corners and sampled nodes is applied.
+// The pieces are split again, wave by wave; a face's plan depends on its own shape only (every
+// split works inside the face), so a wave is planned in parallel and applied in a fixed order.
 #include "mesh/split_faces.hpp"
 
 #include <algorithm>
