@@ -40,8 +40,7 @@ struct MeshArgs {
   std::string weights;
   bool no_smooth = false;
   int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
-  int threads =
-      0;  ///< --threads N: threads of smoothing and of the split and fill planning (0: all cores)
+  int threads = 0;  ///< --threads N: threads of split and fill planning, smoothing (0: all cores)
   std::string stats;
   bool color_quality = false;
   std::uint64_t max_elements = mesh::MeshOptions{}.max_elements;
@@ -244,10 +243,9 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
   cmd->add_option("--smooth-iterations", args->smooth_iterations,
                   "Most smoothing sweeps (default 60; stops earlier when settled)");
-  cmd->add_option(
-         "--threads", args->threads,
-         "Threads of smoothing and of the split and fill face plans (default 0: all cores); the "
-         "mesh is the same for any N")
+  cmd->add_option("--threads", args->threads,
+                  "Threads of the split and fill face plans and of smoothing (default 0: all "
+                  "cores); the mesh is the same for any N")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--color-quality", args->color_quality,
                 "Pictures: colour quads by scaled Jacobian, with a legend");

@@ -19,8 +19,9 @@ struct MeshOptions {
   CostWeights weights;            ///< splitting cost weights
   bool smooth = true;             ///< run validity-guarded smoothing (DESIGN §7)
   int smoothing_iterations = 60;  ///< most sweeps of smoothing (it stops when no node is due)
-  int threads = 0;                ///< threads of smoothing and of split and fill planning, >= 0 (0:
-                    ///< hardware_concurrency); same mesh for any
+  /// threads of split and fill planning and of smoothing, >= 0 (0: hardware_concurrency); the
+  /// same mesh for any
+  int threads = 0;
   std::uint64_t max_elements = 20'000'000;  ///< refuse up front when the estimate exceeds this
   /// Refuse up front when the memory estimate (estimate_mesh_bytes) exceeds this many bytes;
   /// 0: the machine's available memory (MemAvailable of /proc/meminfo).
