@@ -128,6 +128,8 @@ struct FixedPart {
 struct Scratch {
   std::vector<FixedPart> fixed;  // per incident quad: the parts not depending on the node
   std::vector<Point2> link;      // link ring coordinates (gathered by prepare, once per visit)
+  std::vector<Point2> edge;      // link edges: edge[k] = link[k + 1] − link[k]
+  std::vector<double> inv_edge;  // their inverse lengths
   std::vector<Point2> unit;      // unit link edges
 };
 
@@ -302,19 +304,30 @@ class Smoother {
   /// local_quality and angle_target read, contiguous); false if a far corner is not a strict left
   /// turn (then no position of the node makes its quads valid).
   bool prepare(const Fan& ws, Scratch& s) const {
-    s.link.clear();
-    for (std::size_t k = 0; k < 2 * ws.size(); ++k) s.link.push_back(pos_[ws.link[k]]);
+    const std::size_t nl = 2 * ws.size();
+    s.link.resize(nl);
+    for (std::size_t k = 0; k < nl; ++k) s.link[k] = pos_[ws.link[k]];
+    // The link polygon's edges and inverse lengths: the far corners' edges (A-B, B-C) are
+    // these, and angle_target's unit edges too (one square root and division each per visit).
+    s.edge.resize(nl);
+    s.inv_edge.resize(nl);
+    for (std::size_t k = 0; k < nl; ++k) {
+      const Point2 &v = s.link[k], &w = s.link[k + 1 == nl ? 0 : k + 1];
+      const double ex = w.x - v.x, ey = w.y - v.y;
+      s.edge[k] = {ex, ey};
+      s.inv_edge[k] = 1.0 / std::sqrt(ex * ex + ey * ey);
+    }
     s.fixed.clear();
-    const std::size_t nl = s.link.size();
     for (std::size_t j = 0; j < ws.size(); ++j) {
       const Point2 &a = s.link[2 * j], &b = s.link[2 * j + 1],
                    &c = s.link[2 * j + 2 == nl ? 0 : 2 * j + 2];
-      const double ax = c.x - b.x, ay = c.y - b.y, bx = a.x - b.x, by = a.y - b.y;
-      const double left = ax * by, right = ay * bx;
+      const Point2 ab = s.edge[2 * j], bc = s.edge[2 * j + 1];
+      // The cross product of C − B and A − B (negation is exact: the same values as from the
+      // points).
+      const double left = bc.x * -ab.y, right = bc.y * -ab.x;
       if (!left_turn(left, right, a, b, c)) return false;  // also: A != B and B != C
-      const double inv_bc = 1.0 / std::sqrt(ax * ax + ay * ay);
-      const double inv_ab = 1.0 / std::sqrt(bx * bx + by * by);
-      s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc, {-bx, -by}, {-ax, -ay}});
+      const double inv_ab = s.inv_edge[2 * j], inv_bc = s.inv_edge[2 * j + 1];
+      s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc, ab, {-bc.x, -bc.y}});
     }
     return true;
   }
@@ -376,11 +389,8 @@ class Smoother {
     std::vector<Point2>& unit = s.unit;
     const std::size_t n = link.size();
     unit.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point2 &v = link[i], &vp = link[i + 1 == n ? 0 : i + 1];
-      const double ex = vp.x - v.x, ey = vp.y - v.y, inv = 1.0 / std::sqrt(ex * ex + ey * ey);
-      unit[i] = {ex * inv, ey * inv};
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      unit[i] = {s.edge[i].x * s.inv_edge[i], s.edge[i].y * s.inv_edge[i]};
     // Square roots and divisions are most of this loop's cost: the bisector w is left
     // unnormalised and |P − V|·w/|w| taken as sqrt(|P − V|² / |w|²)·w (one of each per vertex).
     Point2 t{0.0, 0.0};
