@@ -6,13 +6,14 @@
 //    the mean of these rotated positions;
 //  * target T_l: the mean of the edge neighbours (plain Laplacian).
 //  * an ascent step on the incident quads' score, by central differences.
-// Each is tried with backtracking (full step, 1/2, 1/4, 1/8) in that order; the first is accepted
-// if every incident quad stays strictly convex (exact orientation of all corners) and either
-// their summed score rises while their worst scaled Jacobian stays at least min(old worst, kGood),
-// or, when the old worst is below kGood, that worst rises. The score of a quad is its scaled
-// Jacobian s less 4 (kGood - s)^2 below kGood: one sum that weighs the bad quads more, so that
-// (but for the rare worst-raising move) every accepted move raises one global sum and the sweeps
-// converge. Stops early when nothing is due, and after `iterations` sweeps in any case.
+// Each is tried at twice the step, then the full step, then backtracking (1/2, 1/4, 1/8), in that
+// order; the first is accepted if every incident quad stays strictly convex (exact orientation
+// of all corners) and either their summed score rises while their worst scaled Jacobian stays at
+// least min(old worst, kGood), or, when the old worst is below kGood, that worst rises. The score
+// of a quad is its scaled Jacobian s less 4 (kGood - s)^2 below kGood: one sum that weighs the bad
+// quads more, so that (but for the rare worst-raising move) every accepted move raises one global
+// sum and the sweeps converge. Stops early when nothing is due, and after `iterations` sweeps in
+// any case.
 //
 // Order and threads. The interior nodes are coloured once, greedily in node id order, from the
 // topology only, so that no two nodes of one colour share a quad; a sweep visits colour after
@@ -98,9 +99,17 @@ bool interior_link(const Dcel& dcel, NodeId n, std::vector<std::uint32_t>& out) 
 constexpr double kGood = 0.8;
 
 /// A move gaining at most this much, in score and in worst scaled Jacobian, is kept but makes no
-/// neighbour due again (measured on the 13 shared polygons at 1e5 quads: 1e-3 is 23% faster and
-/// loses 0.0004 of mean SJ, 6e-4 15% and 0.0002; docs/algorithms-fill.md, "Smoothing").
-constexpr double kSettled = 3e-4;
+/// neighbour due again. With plain steps (up to the target), 1e-3 was 23% faster than 3e-4 and
+/// lost 0.0004 of mean SJ at 1e5 quads; with the doubled first step (kSteps) it loses nothing
+/// (docs/algorithms-fill.md, "Smoothing").
+constexpr double kSettled = 1e-3;
+
+/// Steps towards a target, tried in this order: twice the way first (over-relaxation: a sweep
+/// moves a node about as far as the next sweeps would have, so fewer sweeps are needed; measured
+/// on the 9 non-orthogonal shared polygons at 1e4 and 1e5 quads with kSettled = 1e-3: 36% fewer
+/// quality evaluations than 3e-4 without it, every min, p01 and mean within 0.002 and mostly
+/// above), then the target itself, then backtracking.
+constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
 
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
 /// kGood and 7.4 at 0: raising a bad quad counts up to 7 times more than a good one).
@@ -493,7 +502,7 @@ class Smoother {
     const double floor = old.valid ? std::min(old.min_sj, kGood) : -INFINITY;
     Visit outcome = Visit::kStayed;
     auto try_towards = [&](const Point2& target) {
-      for (double t : {1.0, 0.5, 0.25, 0.125}) {
+      for (double t : kSteps) {
         const Point2 cand = towards(p, target, t);
         if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
         const LocalQuality now = local_quality(cand, ws, s, floor);
