@@ -167,14 +167,16 @@ std::uint32_t structuring_count(const CornerList& pos, std::uint32_t len) {
   return m >= 1 ? std::uint32_t(m) : 0;
 }
 
-/// First boundary node hit by the ray from node i in direction d (doubles: a construction).
-std::optional<std::uint32_t> ray_target(const FaceShape& s, std::uint32_t i, Point2 d) {
+/// The ray's hit among the edges (k, k+1) for k in [first, last] (cycle indices, in order):
+/// the node nearer the hit point on the edge with the nearest hit (doubles: a construction).
+std::optional<std::uint32_t> nearest_hit(const FaceShape& s, std::uint32_t i, Point2 d,
+                                         std::uint32_t first, std::uint32_t count) {
   const std::uint32_t n = s.size();
   const Point2 o = s.points[i];
   double best_t = INFINITY;
   std::optional<std::uint32_t> best;
-  for (std::uint32_t k = 0; k < n; ++k) {
-    const std::uint32_t k1 = (k + 1) % n;
+  for (std::uint32_t step = 0; step < count; ++step) {
+    const std::uint32_t k = (first + step) % n, k1 = (k + 1) % n;
     if (k == i || k1 == i) continue;
     const Point2 a = s.points[k], b = s.points[k1];
     const Point2 e = sub(b, a);
@@ -188,6 +190,33 @@ std::optional<std::uint32_t> ray_target(const FaceShape& s, std::uint32_t i, Poi
     best = u < 0.5 ? k : k1;
   }
   return best;
+}
+
+/// First boundary node hit by the ray from node i in direction d (doubles: a construction).
+/// The face is convex and d points inside, so along the cycle from i + 1 to i − 1 the nodes go
+/// from the ray's right to its left once: a binary search finds where, in O(log n), and the
+/// edges next to it are tested as all of them would be (this runs for every cast ray: O(n)
+/// each made the splitter O(n²) per large face). Any doubt (a side test not as expected, no hit
+/// there) falls back to testing every edge. Every chord it proposes is checked exactly anyway.
+std::optional<std::uint32_t> ray_target(const FaceShape& s, std::uint32_t i, Point2 d) {
+  const std::uint32_t n = s.size();
+  const Point2 o = s.points[i];
+  auto left_of_ray = [&](std::uint32_t m) {  // node i + m on the ray's left (or on it)
+    const Point2 v = sub(s.points[(i + m) % n], o);
+    return d.x * v.y - d.y * v.x >= 0.0;
+  };
+  constexpr std::uint32_t kLinear = 16;  // small faces: every edge
+  if (n > kLinear && !left_of_ray(1) && left_of_ray(n - 1)) {
+    std::uint32_t lo = 1, hi = n - 1;  // right at lo, left at hi
+    while (hi - lo > 1) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      (left_of_ray(mid) ? hi : lo) = mid;
+    }
+    // The crossing edge is (i + lo, i + hi); its neighbours too, for rounding near a node.
+    const std::uint32_t first = (i + lo + n - 2) % n;
+    if (const auto hit = nearest_hit(s, i, d, first, 5)) return hit;
+  }
+  return nearest_hit(s, i, d, 0, n);
 }
 
 /// Inward directions worth casting from node i: the bisector at a corner and the normals of
