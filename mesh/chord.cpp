@@ -67,7 +67,11 @@ std::uint32_t cycle_distance(const Dcel& dcel, HalfedgeId ei, HalfedgeId ej) {
 
 bool passes_near(Point2 at, Point2 e, Point2 q, double clearance) {
   const double ux = e.x - at.x, uy = e.y - at.y, dx = q.x - at.x, dy = q.y - at.y;
-  return ux * dx + uy * dy > 0.0 && std::abs(ux * dy - uy * dx) < clearance * std::hypot(dx, dy);
+  // sqrt of the sum of squares (std::hypot is several times slower, and this runs for every
+  // chord candidate), unless that would overflow or underflow.
+  const double len2 = dx * dx + dy * dy;
+  const double len = len2 < 1e300 && len2 > 1e-300 ? std::sqrt(len2) : std::hypot(dx, dy);
+  return ux * dx + uy * dy > 0.0 && std::abs(ux * dy - uy * dx) < clearance * len;
 }
 
 double chord_clearance(double a, double magnitude) {
