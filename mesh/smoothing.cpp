@@ -32,9 +32,9 @@
 // exactly those positions, so the due set, and the mesh, do not depend on the thread count.)
 // Without kSettled the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
 // the nodes still moved in the 20th sweep; with it (3e-4, plain steps), 10% were visited in the
-// 40th and 2% moved in the 55th. A candidate is rejected at its first invalid corner or first quad below the old
-// minimum (the acceptance test needs both to fail), which is again the same decision as
-// computing everything. The angle target needs no trigonometry and the scaled Jacobians use
+// 40th and 2% moved in the 55th. A candidate is rejected at its first invalid corner or first quad
+// below the old minimum (the acceptance test needs both to fail), which is again the same decision
+// as computing everything. The angle target needs no trigonometry and the scaled Jacobians use
 // inverse edge lengths, each edge P-A inverted once per candidate.
 #include "mesh/smoothing.hpp"
 
