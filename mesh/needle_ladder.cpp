@@ -24,16 +24,6 @@ Point2 sub(Point2 p, Point2 q) { return {p.x - q.x, p.y - q.y}; }
 double cross(Point2 u, Point2 v) { return u.x * v.y - u.y * v.x; }
 double norm(Point2 u) { return std::sqrt(u.x * u.x + u.y * u.y); }
 
-/// The sharpest corner under kNeedleDeg (lowest index on ties), as an index into s.corners.
-std::optional<std::size_t> needle_tip(const FaceShape& s) {
-  std::optional<std::size_t> tip;
-  for (std::size_t c = 0; c < s.corners.size(); ++c)
-    if (s.angle[s.corners[c]] < kNeedleDeg &&
-        (!tip || s.angle[s.corners[c]] < s.angle[s.corners[*tip]]))
-      tip = c;
-  return tip;
-}
-
 /// Sine of the angle between the rung u and the side through node i (its neighbours' chord).
 double rung_sine(const FaceShape& s, std::uint32_t i, Point2 u) {
   const std::uint32_t n = s.size();
@@ -70,6 +60,15 @@ Point2 kite_centre(Point2 p1, Point2 q1, Point2 c2) {
 }
 
 }  // namespace
+
+std::optional<std::size_t> needle_tip(const FaceShape& s) {
+  std::optional<std::size_t> tip;
+  for (std::size_t c = 0; c < s.corners.size(); ++c)
+    if (s.angle[s.corners[c]] < kNeedleDeg &&
+        (!tip || s.angle[s.corners[c]] < s.angle[s.corners[*tip]]))
+      tip = c;
+  return tip;
+}
 
 bool cut_needle(Dcel& dcel, FaceId f, const FaceShape& s, double a) {
   const auto tip = needle_tip(s);

@@ -10,6 +10,10 @@ namespace quadra::mesh {
 /// Corners sharper than this (degrees) are needle tips for cut_needle.
 inline constexpr double kNeedleDeg = 25.0;
 
+/// The sharpest corner of shape s under kNeedleDeg (lowest index on ties), as an index into
+/// s.corners; nullopt if none. cut_needle cuts only at such a tip. O(corners).
+std::optional<std::size_t> needle_tip(const FaceShape& s);
+
 /// If the convex face f (its shape s) has a corner sharper than kNeedleDeg, cuts its narrow
 /// part off as a ladder (docs/algorithms.md §3, "Needle tips"): rungs of 2 segments from the
 /// k-th node after the tip to the k-th node before it, k = 2 … K, while the rung stays under

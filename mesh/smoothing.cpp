@@ -107,8 +107,8 @@ constexpr double kSettled = 1e-3;
 /// Steps towards a target, tried in this order: twice the way first (over-relaxation: a sweep
 /// moves a node about as far as the next sweeps would have, so fewer sweeps are needed; measured
 /// on the 9 non-orthogonal shared polygons at 1e4 and 1e5 quads with kSettled = 1e-3: 36% fewer
-/// quality evaluations than 3e-4 without it, every min, p01 and mean within 0.002 and mostly
-/// above), then the target itself, then backtracking.
+/// quality evaluations than 3e-4 without it, the means within −0.0002 … +0.0006, p01 within
+/// 0.01), then the target itself, then backtracking.
 constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
 
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
@@ -392,7 +392,7 @@ class Smoother {
   /// of the link angle at V. Without trigonometry: the rotated point is V + |P − V|·w, w the
   /// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
   /// one (flipped if P lies outside that angle, as the rotation by half the angle difference
-  /// would put it).
+  /// would put it). Reads s.link, s.edge, s.inv_edge (prepare).
   Point2 angle_target(const Point2& p, Scratch& s) const {
     std::vector<Point2>& link = s.link;
     std::vector<Point2>& unit = s.unit;

@@ -167,7 +167,7 @@ std::uint32_t structuring_count(const CornerList& pos, std::uint32_t len) {
   return m >= 1 ? std::uint32_t(m) : 0;
 }
 
-/// The ray's hit among the edges (k, k+1) for k in [first, last] (cycle indices, in order):
+/// The ray's hit among the `count` edges (k, k+1) from k = first on (cycle indices, in order):
 /// the node nearer the hit point on the edge with the nearest hit (doubles: a construction).
 std::optional<std::uint32_t> nearest_hit(const FaceShape& s, std::uint32_t i, Point2 d,
                                          std::uint32_t first, std::uint32_t count) {
@@ -487,12 +487,6 @@ struct FacePlan {
   Candidate diagonal;
 };
 
-/// Whether some corner of the face is sharp enough for cut_needle to look at (its own test).
-bool has_needle_corner(const FaceShape& s) {
-  return std::any_of(s.corners.begin(), s.corners.end(),
-                     [&](std::uint32_t c) { return s.angle[c] < kNeedleDeg; });
-}
-
 /// The Y or diagonal part of a plan (after any needle cut was tried).
 void plan_splitter(FacePlan& plan, const MeshOptions& options) {
   if (const auto y = y_splitter(plan.shape, options.size)) {
@@ -509,7 +503,7 @@ FacePlan plan_face(Dcel& dcel, FaceId f, const MeshOptions& options) {
   FacePlan plan;
   if (dcel.face_size(f) <= kTemplateLimit || unskewed_structured_patch(dcel, f)) return plan;
   plan.shape = face_shape(dcel, f);
-  if (has_needle_corner(plan.shape)) {
+  if (needle_tip(plan.shape)) {  // cut_needle changes the face: applied in order
     plan.kind = FacePlan::Kind::kNeedle;
     return plan;
   }
