@@ -37,6 +37,15 @@ constexpr double kLargeYMinRatio = 0.65;  // ... and their spokes at least this 
 constexpr double kPeelSkewDeg = 30.0;  // peel chords: patch angles at its ends within 90° ± this
 constexpr double kPeelRatio = 1.2;     // peel chords: m·a and the chord length within this factor
 constexpr double kSkewDeg = 75.0;      // a patch with two opposite corners below this is split
+/// Peels of at least this many segments take σ = |chord length − side D's length| / a: the
+/// count n_D is side D's, so the misfit |len/a − n_D| it brings is D's own, 1/n_D per segment,
+/// and what the patch must absorb is the length difference. With the plain σ, degenerate at 1e5
+/// quads paid 2.1 for the horizontal peels (215 bottom sub-edges for 212.9 a) and took peels
+/// parallel to its slanted top instead, shearing a third of the mesh by 6° (mean SJ 0.9973,
+/// with this 0.9994). Below 32 (16: spiral's mean at 1e5 −0.0001; 8: spiral's irregular share
+/// at 1e4 above Blossom's) the plain σ, which also keeps short peels near the size a
+/// (docs/algorithms.md §3, "Long peels").
+constexpr std::uint32_t kLongPeel = 32;
 
 /// A diagonal splitter: chord from node i to node j with m segments, and its cost.
 struct Candidate {
@@ -62,6 +71,22 @@ std::vector<double> shoelace_prefix(const FaceShape& s) {
     p[k + 1] = p[k] + (a.x * b.y - b.x * a.y);
   }
   return p;
+}
+
+/// Prefix sums of the sub-edge lengths along the cycle.
+std::vector<double> length_prefix(const FaceShape& s) {
+  std::vector<double> p(s.size() + 1, 0.0);
+  for (std::uint32_t k = 0; k < s.size(); ++k) {
+    const Point2 a = s.points[k], b = s.points[(k + 1) % s.size()];
+    p[k + 1] = p[k] + std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+  }
+  return p;
+}
+
+/// Length along the cycle from node i to node j (forwards).
+double side_length(const FaceShape& s, const std::vector<double>& prefix, std::uint32_t i,
+                   std::uint32_t j) {
+  return j >= i ? prefix[j] - prefix[i] : prefix[s.size()] - prefix[i] + prefix[j];
 }
 
 /// Area of the piece i -> ... -> j closed by the chord j -> i.
@@ -261,8 +286,14 @@ struct ChordTerms {
   /// The weighted cost with m segments, minus the credit for each structured piece.
   [[nodiscard]] Candidate score(std::uint32_t m, double a, const CostWeights& w,
                                 std::uint32_t n) const {
+    return score_with_sigma(m, factor_term(len, a, m), w, n);
+  }
+
+  /// The same with the factor term σ given.
+  [[nodiscard]] Candidate score_with_sigma(std::uint32_t m, double sigma, const CostWeights& w,
+                                           std::uint32_t n) const {
     // weighted_cost's sum, term by term in its order: c1·φ + c2·ℓ + c3·σ + c4·β.
-    double cost = angle_length + w.factor * factor_term(len, a, m) + w.balance * beta;
+    double cost = angle_length + w.factor * sigma + w.balance * beta;
     if (corners_structured(corners_ij, n1, m)) cost -= kStructuredBonus;
     if (corners_structured(corners_ji, n - n1, m)) cost -= kStructuredBonus;
     return {i, j, m, cost};
@@ -313,6 +344,7 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
   // m = the count of side D between them, cuts off the structured patch (k, m, k, nD).
   if (s.corners.size() == 4) {
     const auto nside = side_counts(s);
+    const auto lengths = length_prefix(s);
     for (std::uint32_t q = 0; q < 4; ++q) {
       const std::uint32_t nA = nside[q], nC = nside[(q + 2) % 4], nD = nside[(q + 3) % 4];
       const std::uint32_t lo = std::min(nA, nC);
@@ -332,7 +364,13 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
         const double at_i = angle_between(sub(s.points[(i + n - 1) % n], s.points[i]),
                                           sub(s.points[j], s.points[i]));
         if (std::abs(at_i - 90.0) > kPeelSkewDeg || std::abs(at_j - 90.0) > kPeelSkewDeg) continue;
-        offer(ChordTerms(s, prefix, i, j, w).score(nD, a, w, n));
+        const ChordTerms terms(s, prefix, i, j, w);
+        if (nD < kLongPeel) {
+          offer(terms.score(nD, a, w, n));
+        } else {
+          const double len_d = side_length(s, lengths, s.corners[(q + 3) % 4], s.corners[q]);
+          offer(terms.score_with_sigma(nD, std::abs(len - len_d) / a, w, n));
+        }
       }
     }
   }
