@@ -4,6 +4,7 @@
 // (4 corners, matching opposite counts: a grid fills it). A triangle-like face whose side counts
 // satisfy the triangle inequality gets a Y splitter (three structured patches around a centre);
 // otherwise the cheapest diagonal splitter among rays from corners and sampled nodes is applied.
+// First the facing boundary walls of four-corner faces get matching counts (wall_counts.hpp).
 // The pieces are split again, wave by wave; a face's plan depends on its own shape only (every
 // split works inside the face), so a wave is planned in parallel and applied in a fixed order.
 #include "mesh/split_faces.hpp"
@@ -23,6 +24,7 @@
 #include "mesh/loop_pool.hpp"
 #include "mesh/needle_ladder.hpp"
 #include "mesh/splitting_cost.hpp"
+#include "mesh/wall_counts.hpp"
 
 namespace quadra::mesh {
 
@@ -576,6 +578,7 @@ void split_faces(Dcel& dcel, const MeshOptions& options) {
   // then the plans are applied in wave order, whose pieces make the next wave. The order of
   // the dcel's changes, hence the mesh, does not depend on the thread count.
   (void)dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);  // exists before reads
+  match_wall_counts(dcel, options.size);  // before any face is planned: walls are boundary
   const int threads = resolve_threads(options.threads);
   std::optional<LoopPool> pool;
   if (threads > 1) pool.emplace(threads);

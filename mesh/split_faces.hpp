@@ -5,8 +5,9 @@
 
 namespace quadra::mesh {
 
-/// Splits every convex face that is neither small (<= 10 nodes) nor a structured patch by the
-/// cheapest splitter under the weighted cost, recursively, until each face is small or
+/// Gives the facing boundary walls of four-corner faces matching counts (match_wall_counts),
+/// then splits every convex face that is neither small (<= 10 nodes) nor a structured patch
+/// by the cheapest splitter under the weighted cost, recursively, until each face is small or
 /// structured. Keeps every face even. Wave by wave: the faces of a wave are planned on
 /// options.threads threads (0: the hardware's), then split in order; the mesh is the same for
 /// any thread count. Input/Output: dcel after decompose_convex.
