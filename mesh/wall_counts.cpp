@@ -20,7 +20,7 @@
 namespace quadra::mesh {
 namespace {
 
-/// New sub-edges of a wall are at least this many times a long (on average over its runs).
+/// No run's sub-edges are made shorter than this many times a.
 constexpr double kMinWallSegment = 0.6;
 
 /// Summed scaled-Jacobian loss of one transition (an irregular pair and the quads around it):
@@ -102,11 +102,14 @@ class WallMatcher {
            line_[in] != line_[out];
   }
 
-  /// Adds up to `wanted` (rounded down to even) sub-edges to the wall of `len` sub-edges from
-  /// cycle index `from`, none shorter on average than kMinWallSegment·a.
+  /// Adds up to `wanted` sub-edges (an even number) to the wall of `len` sub-edges from cycle
+  /// index `from`, each to the run whose sub-edges would be longest after it, and none that
+  /// would make a run's sub-edges shorter than kMinWallSegment·a (nor, near the coordinates'
+  /// precision, than the chord clearance).
   void add_to_wall(const FaceShape& s, std::uint32_t from, std::uint32_t len,
                    std::uint32_t wanted) {
     std::vector<Run> runs;
+    double magnitude = 0.0;
     for (std::uint32_t k = 0; k < len; ++k) {
       const HalfedgeId h = s.halfedges[(from + k) % s.size()];
       if (k == 0 || fixed(runs.back().edges.back(), h)) {
@@ -114,39 +117,41 @@ class WallMatcher {
       }
       runs.back().edges.push_back(h);
       runs.back().to = d_.point(d_.target(h));
+      magnitude = std::max({magnitude, std::abs(runs.back().to.x), std::abs(runs.back().to.y)});
     }
-    double length = 0.0;
-    for (const Run& r : runs) length += r.length();
-    const auto most = std::uint32_t(std::floor(length / (kMinWallSegment * a_)));
-    std::uint32_t extra = std::min(wanted, most > len ? most - len : 0u);
-    extra -= extra % 2;
-    if (extra == 0 || !worth_a_grid(s, extra)) return;
-    // Each new sub-edge goes to the run whose sub-edges are longest then (ties: the first).
-    auto key = [&](std::size_t r) {
-      return runs[r].length() / double(runs[r].edges.size() + runs[r].extra);
+    const double shortest = std::max(kMinWallSegment * a_, chord_clearance(a_, magnitude));
+    // The sub-edge length of run r after one more.
+    auto after_one = [&](std::size_t r) {
+      return runs[r].length() / double(runs[r].edges.size() + runs[r].extra + 1);
     };
     auto less = [&](std::size_t x, std::size_t y) {
-      const double kx = key(x), ky = key(y);
-      return kx < ky || (kx == ky && x > y);
+      const double kx = after_one(x), ky = after_one(y);
+      return kx < ky || (kx == ky && x > y);  // ties: the first run
     };
     std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(less)> heap(less);
     for (std::size_t r = 0; r < runs.size(); ++r) heap.push(r);
-    for (std::uint32_t k = 0; k < extra; ++k) {
-      const std::size_t r = heap.top();
+    std::uint32_t extra = 0;
+    std::size_t last = 0;
+    while (extra < wanted && after_one(heap.top()) >= shortest) {
+      last = heap.top();
       heap.pop();
-      ++runs[r].extra;
-      heap.push(r);
+      ++runs[last].extra, ++extra;
+      heap.push(last);
     }
+    if (extra % 2 != 0) --runs[last].extra, --extra;  // the face stays even
+    if (extra == 0 || !worth_a_grid(s, extra)) return;
     for (Run& r : runs)
       if (r.extra > 0) respace(r);
   }
 
-  /// Splits the run's last sub-edge r.extra times, then spaces all its nodes evenly.
+  /// Inserts r.extra nodes on the run's last sub-edge, then spaces all its nodes evenly
+  /// between its fixed ends.
   void respace(const Run& r) {
-    HalfedgeId h = r.edges.back();
-    for (std::uint32_t k = 0; k < r.extra; ++k) {
-      const Point2 p = d_.point(d_.origin(h)), q = d_.point(d_.target(h));
-      d_.split_edge(h, {0.5 * (p.x + q.x), 0.5 * (p.y + q.y)});
+    HalfedgeId tail = r.edges.back();
+    const Point2 p = d_.point(d_.origin(tail)), q = d_.point(d_.target(tail));
+    for (std::uint32_t k = 1; k <= r.extra; ++k) {  // in order along the sub-edge, distinct
+      const double t = double(k) / double(r.extra + 1);
+      tail = d_.split_edge(tail, {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
     }
     const std::uint32_t total = std::uint32_t(r.edges.size()) + r.extra;
     HalfedgeId x = r.edges.front();

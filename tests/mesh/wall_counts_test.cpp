@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "geometry/polygon_io.hpp"
@@ -88,6 +89,20 @@ TEST(MatchWallCounts, SteepFaceKeepsItsTransitions) {
   EXPECT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{25, 9, 15, 9}));
 }
 
+/// Lengths of the face's sub-edges whose both ends are at least `from_bottom` above the line
+/// through the first two points of the rotated frame (the top of a rotated rectangle).
+std::vector<double> top_sub_edges(const Dcel& dcel, FaceId f, double height) {
+  const double c = std::cos(0.5235987755982988), s = std::sin(0.5235987755982988);
+  auto up = [&](Point2 p) { return -s * p.x + c * p.y; };  // the unrotated y
+  std::vector<double> out;
+  dcel.traverse_face(f, [&](HalfedgeId h) {
+    const Point2 p = dcel.point(dcel.origin(h)), q = dcel.point(dcel.target(h));
+    if (std::abs(up(p) - height) < 1e-9 && std::abs(up(q) - height) < 1e-9)
+      out.push_back(std::hypot(q.x - p.x, q.y - p.y));
+  });
+  return out;
+}
+
 // A rectangle (rotated: not axis-parallel) whose bottom is 30 edges of 1/30, each rounded up to
 // one sub-edge at a = 0.1, against a top of 10: the top may take only 6 more (16 sub-edges of
 // 0.0625 ≥ 0.6 a), not the 20 that would match.
@@ -99,16 +114,41 @@ TEST(MatchWallCounts, NoSubEdgeShorterThanSixTenthsOfA) {
   const auto p = polygon(rotated(ring));
   Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.1));
   const FaceId f = only_face(dcel);
-  const auto before = side_counts(face_shape(dcel, f));
-  ASSERT_EQ(before.size(), 4u);
+  ASSERT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{30, 3, 10, 3}));
   match_wall_counts(dcel, 0.1);
   EXPECT_EQ(dcel.check_invariants(), "");
-  const auto after = side_counts(face_shape(dcel, f));
-  // The sides are listed from the first corner; the top is the side of 10 sub-edges.
-  for (std::size_t q = 0; q < 4; ++q) {
-    if (before[q] == 10) EXPECT_EQ(after[q], 16u);
-    if (before[q] == 30) EXPECT_EQ(after[q], 30u);
+  EXPECT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{30, 3, 16, 3}));
+  const auto top = top_sub_edges(dcel, f, 0.25);
+  ASSERT_EQ(top.size(), 16u);
+  for (double l : top) EXPECT_NEAR(l, 0.0625, 1e-12);
+}
+
+// A top of two input edges, 0.09 and 1.91 (1 + 19 sub-edges at a = 0.1), against a bottom of
+// 24 edges of 1/12, one sub-edge each (rotated): the 4 new sub-edges all go to the long edge;
+// the short one stays whole (a split would make two of 0.045 = 0.45 a).
+TEST(MatchWallCounts, ShortRunIsNotSplitBelowSixTenthsOfA) {
+  std::vector<Point2> ring;
+  for (int k = 0; k <= 24; ++k) ring.push_back({k / 12.0, 0.0});
+  ring.push_back({2.0, 0.25});
+  ring.push_back({0.09, 0.25});
+  ring.push_back({0.0, 0.25});
+  const auto p = polygon(rotated(ring));
+  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.1));
+  const FaceId f = only_face(dcel);
+  ASSERT_EQ(top_sub_edges(dcel, f, 0.25).size(), 20u);
+  match_wall_counts(dcel, 0.1);
+  EXPECT_EQ(dcel.check_invariants(), "");
+  const auto after = top_sub_edges(dcel, f, 0.25);
+  EXPECT_EQ(after.size(), 24u);
+  int whole = 0;  // the 0.09 edge, unsplit
+  for (double l : after) {
+    if (std::abs(l - 0.09) < 1e-12) {
+      ++whole;
+    } else {
+      EXPECT_GE(l, 0.06 - 1e-12);
+    }
   }
+  EXPECT_EQ(whole, 1);
 }
 
 // A wall of two input edges (the top bends by 2.5° at (0.5, 0.26)): the vertex stays a node,
@@ -136,14 +176,22 @@ TEST(MatchWallCounts, InputVerticesOnTheWallStay) {
   EXPECT_EQ(right, 9);
 }
 
-// Axis-parallel boundaries keep their stations (the orthogonal interval assignment).
+// Axis-parallel boundaries are left alone (the orthogonal stations match already): even with
+// counts that differ (10 against 14 here, set by hand), nothing changes; the same rectangle
+// rotated gets its top matched.
 TEST(MatchWallCounts, OrthogonalBoundaryUntouched) {
-  const auto p = polygon({{0, 0}, {1, 0}, {1, 0.3}, {0, 0.3}});
-  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.04));
-  const FaceId f = only_face(dcel);
-  const auto before = side_counts(face_shape(dcel, f));
-  match_wall_counts(dcel, 0.04);
-  EXPECT_EQ(side_counts(face_shape(dcel, f)), before);
+  const std::vector<Point2> box{{0, 0}, {1, 0}, {1, 0.25}, {0, 0.25}};
+  BoundaryCounts counts;
+  counts.counts = {{14, 3, 10, 3}};
+  counts.total = 30;
+  Dcel axis = make_boundary_dcel(polygon(box), counts);
+  match_wall_counts(axis, 0.08);
+  EXPECT_EQ(side_counts(face_shape(axis, only_face(axis))),
+            (std::vector<std::uint32_t>{14, 3, 10, 3}));
+  Dcel turned = make_boundary_dcel(polygon(rotated(box)), counts);
+  match_wall_counts(turned, 0.08);
+  EXPECT_EQ(side_counts(face_shape(turned, only_face(turned))),
+            (std::vector<std::uint32_t>{14, 3, 14, 3}));
 }
 
 // The corridor it is for: the spiral at about 1e4 quads (a = sqrt(area / 1e4)). Without the
@@ -160,6 +208,27 @@ TEST(MatchWallCounts, SpiralCorridorAtTenThousandQuads) {
   EXPECT_EQ(q.invalid, 0u);
   EXPECT_GE(q.scaled_jacobian.mean, 0.983);
   EXPECT_LE(q.irregular_fraction, 0.045);
+}
+
+// A ring round a lake (outer 96-gon of radius 0.5, hole a 64-gon of radius 0.35) at a = 0.003:
+// the walls of the hole and the ray feet on the outer ring end the matched runs. Without the
+// matching: mean 0.9941, irregular share 0.0136; with it 0.9985 and 0.0013.
+TEST(MatchWallCounts, RingRoundALake) {
+  geometry::RawPolygon raw{"<ring>", {}};
+  for (auto [n, r, sign] : {std::tuple{96, 0.5, 1.0}, std::tuple{64, 0.35, -1.0}}) {
+    geometry::RawRing ring;
+    for (int k = 0; k < n; ++k) {
+      const double t = sign * 2.0 * 3.141592653589793 * k / n;
+      ring.points.push_back({0.5 + r * std::cos(t), 0.5 + r * std::sin(t)});
+    }
+    raw.rings.push_back(ring);
+  }
+  MeshOptions options;
+  options.size = 0.003;
+  const QualityReport q = mesh_quality(mesh_polygon(geometry::validate(raw).polygon, options).mesh);
+  EXPECT_EQ(q.invalid, 0u);
+  EXPECT_GE(q.scaled_jacobian.mean, 0.998);
+  EXPECT_LE(q.irregular_fraction, 0.004);
 }
 
 }  // namespace
