@@ -103,6 +103,15 @@ void refuse_if_beyond_precision(FaceId f, const std::vector<Point2>& ring) {
 /// such a corner by a ray to the centre). A quality choice, validity stays exact.
 constexpr double kRobustJacobian = 1e-9;
 
+/// A template whose worst quad is below this is compared with the fallback, which may do
+/// better where the face has a nearly flat node the templates can only use as a corner (a
+/// lake's 179.4° vertex between two boundary sub-nodes: template 0.011).
+constexpr double kPoorTemplate = 0.05;
+/// ... and replaced by it only if the fallback's worst quad reaches this: where the template is
+/// poor because of a sharp input corner, the fallback's ring only adds middling quads
+/// (randsimple1000 at 1e4 quads: p01 0.349 → 0.329 when any better fallback was taken).
+constexpr double kFallbackGain = 0.15;
+
 bool is_strictly_convex_quad(const std::vector<Point2>& r) {
   return r.size() == 4 && strictly_convex_quad(r[0], r[1], r[2], r[3]) &&
          scaled_jacobian(r[0], r[1], r[2], r[3]) >= kRobustJacobian;
@@ -119,8 +128,11 @@ FillPlan choose_plan(const std::vector<Point2>& ring) {
     if (robust(plan)) return plan;
   }
   auto plan = best_template_plan(ring);
-  if (plan && robust(*plan)) return *plan;
+  if (plan && robust(*plan) && plan_min_scaled_jacobian(*plan) >= kPoorTemplate) return *plan;
   FillPlan ring_plan = ring_fan_plan(ring);
+  if (plan && robust(*plan) &&
+      !(robust(ring_plan) && plan_min_scaled_jacobian(ring_plan) >= kFallbackGain))
+    return *plan;
   if (plan && plan_score(*plan) > plan_score(ring_plan)) return *plan;
   return ring_plan;
 }

@@ -9,9 +9,14 @@
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <string>
 
+#include "geometry/polygon_io.hpp"
+#include "geometry/validate.hpp"
 #include "mesh/chord.hpp"
 #include "mesh/fill_test_util.hpp"
+#include "mesh/quad_mesher.hpp"
+#include "mesh/quality.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -317,4 +322,19 @@ TEST(FaceFill, RejectsOddAndReflexFaces) {
 }
 
 }  // namespace
+// A six-node face with three nearly collinear boundary nodes (a lake's 179.4° vertex between
+// two sub-nodes of its edges): every template had to use that vertex as a quad corner (scaled
+// Jacobian 0.011); the ring fallback splits it and is taken. Whole mesh at a = 0.007.
+TEST(FaceFill, PoorTemplateGivesWayToTheFallback) {
+  const auto polygon =
+      geometry::validate(geometry::read_polygon(std::string(QUADRA_TEST_SOURCE_DIR) +
+                                                "/data/good/island_two_lakes.poly.txt"))
+          .polygon;
+  MeshOptions options;
+  options.size = 0.007;
+  const QualityReport q = mesh_quality(mesh_polygon(polygon, options).mesh);
+  EXPECT_EQ(q.invalid, 0u);
+  EXPECT_GE(q.scaled_jacobian.min, 0.3);
+}
+
 }  // namespace quadra::mesh
