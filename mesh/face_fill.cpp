@@ -121,18 +121,20 @@ bool robust(const FillPlan& plan) {
   return plan_is_valid(plan) && plan_min_scaled_jacobian(plan) >= kRobustJacobian;
 }
 
-/// The plan for a fillable ring: structured grid, template or fallback, first valid wins.
+/// The plan for a fillable ring: structured grid, template or fallback, first valid wins, but
+/// that a poor template gives way to a fallback that is good enough (kPoorTemplate).
 FillPlan choose_plan(const std::vector<Point2>& ring) {
   if (auto corners = structured_corners(ring)) {
     FillPlan plan = structured_plan(ring, *corners);
     if (robust(plan)) return plan;
   }
   auto plan = best_template_plan(ring);
-  if (plan && robust(*plan) && plan_min_scaled_jacobian(*plan) >= kPoorTemplate) return *plan;
+  const bool usable = plan && robust(*plan);
+  if (usable && plan_min_scaled_jacobian(*plan) >= kPoorTemplate) return *plan;
   FillPlan ring_plan = ring_fan_plan(ring);
-  if (plan && robust(*plan) &&
-      !(robust(ring_plan) && plan_min_scaled_jacobian(ring_plan) >= kFallbackGain))
-    return *plan;
+  const bool fallback_good =
+      robust(ring_plan) && plan_min_scaled_jacobian(ring_plan) >= kFallbackGain;
+  if (usable && !fallback_good) return *plan;
   if (plan && plan_score(*plan) > plan_score(ring_plan)) return *plan;
   return ring_plan;
 }

@@ -23,6 +23,12 @@ geometry::Polygon polygon(std::vector<Point2> points) {
   return geometry::validate(raw).polygon;
 }
 
+/// The boundary DCEL of the polygon with these points, subdivided for size a (plan_boundary).
+Dcel boundary_dcel(const std::vector<Point2>& points, double a) {
+  const geometry::Polygon p = polygon(points);
+  return make_boundary_dcel(p, plan_boundary(p, a));
+}
+
 /// The one bounded face of a boundary DCEL.
 FaceId only_face(const Dcel& dcel) {
   for (std::uint32_t k = 0; k < dcel.face_capacity(); ++k)
@@ -53,8 +59,7 @@ std::vector<Point2> rotated(std::vector<Point2> points) {
 const std::vector<Point2> kCorridor{{0, 0}, {1, 0}, {0.956, 0.25}, {0.044, 0.25}};
 
 TEST(MatchWallCounts, ShorterWallGetsTheMissingSubEdges) {
-  const auto p = polygon(kCorridor);
-  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.05));
+  Dcel dcel = boundary_dcel(kCorridor, 0.05);
   const FaceId f = only_face(dcel);
   ASSERT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{20, 5, 18, 5}));
   match_wall_counts(dcel, 0.05);
@@ -81,16 +86,15 @@ TEST(MatchWallCounts, CorridorPieceBecomesOneGrid) {
 // Steep sides (corners 56° and 124°, bottom 25 against top 15 at a = 0.04): one grid would
 // shear the whole face, the transitions cost less; nothing changes.
 TEST(MatchWallCounts, SteepFaceKeepsItsTransitions) {
-  const auto p = polygon({{0, 0}, {1, 0}, {0.8, 0.3}, {0.2, 0.3}});
-  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.04));
+  Dcel dcel = boundary_dcel({{0, 0}, {1, 0}, {0.8, 0.3}, {0.2, 0.3}}, 0.04);
   const FaceId f = only_face(dcel);
   ASSERT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{25, 9, 15, 9}));
   match_wall_counts(dcel, 0.04);
   EXPECT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{25, 9, 15, 9}));
 }
 
-/// Lengths of the face's sub-edges whose both ends are at least `from_bottom` above the line
-/// through the first two points of the rotated frame (the top of a rotated rectangle).
+/// Lengths of the face's sub-edges whose both ends are at unrotated height `height` (the top of
+/// a rectangle turned by rotated()).
 std::vector<double> top_sub_edges(const Dcel& dcel, FaceId f, double height) {
   const double c = std::cos(0.5235987755982988), s = std::sin(0.5235987755982988);
   auto up = [&](Point2 p) { return -s * p.x + c * p.y; };  // the unrotated y
@@ -111,8 +115,7 @@ TEST(MatchWallCounts, NoSubEdgeShorterThanSixTenthsOfA) {
   for (int k = 0; k <= 30; ++k) ring.push_back({k / 30.0, 0.0});
   ring.push_back({1.0, 0.25});
   ring.push_back({0.0, 0.25});
-  const auto p = polygon(rotated(ring));
-  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.1));
+  Dcel dcel = boundary_dcel(rotated(ring), 0.1);
   const FaceId f = only_face(dcel);
   ASSERT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{30, 3, 10, 3}));
   match_wall_counts(dcel, 0.1);
@@ -132,8 +135,7 @@ TEST(MatchWallCounts, ShortRunIsNotSplitBelowSixTenthsOfA) {
   ring.push_back({2.0, 0.25});
   ring.push_back({0.09, 0.25});
   ring.push_back({0.0, 0.25});
-  const auto p = polygon(rotated(ring));
-  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.1));
+  Dcel dcel = boundary_dcel(rotated(ring), 0.1);
   const FaceId f = only_face(dcel);
   ASSERT_EQ(top_sub_edges(dcel, f, 0.25).size(), 20u);
   match_wall_counts(dcel, 0.1);
@@ -154,8 +156,7 @@ TEST(MatchWallCounts, ShortRunIsNotSplitBelowSixTenthsOfA) {
 // A wall of two input edges (the top bends by 2.5° at (0.5, 0.26)): the vertex stays a node,
 // and the two new sub-edges go one to each half.
 TEST(MatchWallCounts, InputVerticesOnTheWallStay) {
-  const auto p = polygon({{0, 0}, {1, 0}, {0.956, 0.25}, {0.5, 0.26}, {0.044, 0.25}});
-  Dcel dcel = make_boundary_dcel(p, plan_boundary(p, 0.05));
+  Dcel dcel = boundary_dcel({{0, 0}, {1, 0}, {0.956, 0.25}, {0.5, 0.26}, {0.044, 0.25}}, 0.05);
   const FaceId f = only_face(dcel);
   ASSERT_EQ(face_shape(dcel, f).corners.size(), 4u);
   ASSERT_EQ(side_counts(face_shape(dcel, f)), (std::vector<std::uint32_t>{20, 5, 18, 5}));
