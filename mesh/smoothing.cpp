@@ -27,10 +27,11 @@
 // flat array, and dropped again if all its quads are rectangles (it is rebuilt, outside the
 // parallel part, should a neighbour move); the coordinates are copied into a flat array, written
 // back at the end. A node is re-visited only if it or a node of one of its incident quads moved
-// by more than kSettled (in score or worst scaled Jacobian) since its last visit; a smaller move
-// is kept but makes no node due. (The outcome of smooth_node is a deterministic function of
-// exactly those positions, so the due set, and the mesh, do not depend on the thread count.)
-// Without kSettled the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
+// by more than kSettledPoor (the moving node had a quad below kGood) or kSettledGood (it had
+// none), in score or worst scaled Jacobian, since its last visit; a smaller move is kept but
+// makes no node due. (The outcome of smooth_node is a deterministic function of exactly those
+// positions, so the due set, and the mesh, do not depend on the thread count.)
+// Without a threshold the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
 // the nodes still moved in the 20th sweep; with it (3e-4, plain steps), 10% were visited in the
 // 40th and 2% moved in the 55th. A candidate is rejected at its first invalid corner or first quad
 // below the old minimum (the acceptance test needs both to fail), which is again the same decision
@@ -99,10 +100,12 @@ bool interior_link(const Dcel& dcel, NodeId n, std::vector<std::uint32_t>& out) 
 constexpr double kGood = 0.8;
 
 /// A move gaining at most this much, in score and in worst scaled Jacobian, is kept but makes no
-/// neighbour due again. With plain steps (up to the target), 1e-3 was 23% faster than 3e-4 and
-/// lost 0.0004 of mean SJ at 1e5 quads; with the doubled first step (kSteps) it loses nothing
-/// (docs/algorithms-fill.md, "Smoothing").
-constexpr double kSettled = 1e-3;
+/// neighbour due again: kSettledPoor where the node's worst quad was below kGood (the worst
+/// quads, what the 1st percentile and the minimum measure), kSettledGood elsewhere (the bulk,
+/// where the mean is what is left to gain). One threshold of 1e-3 for both spent a quarter of
+/// smoothing's time at 1e6 quads on gains among good quads worth 0.0004–0.0015 of mean SJ at
+/// 1e4–1e5 (docs/algorithms-fill.md, "Smoothing").
+constexpr double kSettledGood = 2e-3, kSettledPoor = 5e-4;
 
 /// Steps towards a target, tried in this order: twice the way first (over-relaxation: a sweep
 /// moves a node about as far as the next sweeps would have, so fewer sweeps are needed; measured
@@ -110,6 +113,7 @@ constexpr double kSettled = 1e-3;
 /// quality evaluations than 3e-4 without it, the means within −0.0002 … +0.0006, p01 within
 /// 0.01), then the target itself, then backtracking.
 constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
+
 
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
 /// kGood and 7.4 at 0: raising a bad quad counts up to 7 times more than a good one).
@@ -451,7 +455,8 @@ class Smoother {
   /// Whether an accepted move gained so little (in score and in worst scaled Jacobian) that the
   /// neighbours need not be visited again for it.
   static bool settled(const LocalQuality& now, const LocalQuality& old) {
-    return now.score - old.score <= kSettled && now.min_sj - old.min_sj <= kSettled;
+    const double settled = old.min_sj < kGood ? kSettledPoor : kSettledGood;
+    return now.score - old.score <= settled && now.min_sj - old.min_sj <= settled;
   }
 
   /// Objective of the ascent step: the score (invalid: far below any valid one).
