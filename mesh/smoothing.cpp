@@ -114,7 +114,6 @@ constexpr double kSettledGood = 2e-3, kSettledPoor = 5e-4;
 /// 0.01), then the target itself, then backtracking.
 constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
 
-
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
 /// kGood and 7.4 at 0: raising a bad quad counts up to 7 times more than a good one).
 inline double quad_score(double s) {
