@@ -114,6 +114,12 @@ constexpr double kSettledGood = 2e-3, kSettledPoor = 5e-4;
 /// 0.01), then the target itself, then backtracking.
 constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
 
+/// A node whose quads all have at least this scaled Jacobian is not due in the first sweep (it
+/// is visited once a neighbour moves): at most 0.001 per quad is left to gain there, and at 1e6
+/// quads on norway such nodes were 9% of smoothing's evaluations for no mean SJ at 1e4–1e6
+/// (docs/algorithms-fill.md, "Smoothing").
+constexpr double kDueBelow = 0.999;
+
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
 /// kGood and 7.4 at 0: raising a bad quad counts up to 7 times more than a good one).
 inline double quad_score(double s) {
@@ -209,7 +215,8 @@ class Smoother {
   /// share no quad, and a node's visit reads only the positions of the nodes of its quads and
   /// writes only its own, so they can be smoothed in any order, or at once, with one result.
   /// Also builds the rings, and drops again those of nodes whose quads are all rectangles
-  /// (their first visit would leave them where they are): a structured grid stores no rings.
+  /// (their first visit would leave them where they are): a structured grid stores no rings;
+  /// of the others, those with a quad below kDueBelow are due for the first sweep.
   void colour_nodes() {
     const std::uint32_t cap = std::uint32_t(pos_.size());
     std::vector<std::uint8_t> colour(cap, kNoColour);
@@ -226,10 +233,11 @@ class Smoother {
       const auto free = std::find(taken.begin(), taken.end(), std::uint8_t{0});
       colour[n] = std::uint8_t(free - taken.begin());  // kMaxColour if all taken
       ++count[colour[n]];
-      if (rectangles(n, ws, scratch_[0])) {
+      const LocalQuality q = initial_quality(n, ws, scratch_[0]);
+      if (all_one(q)) {
         drop_last_link(n);
       } else {
-        dirty_[n] = 1;
+        dirty_[n] = !q.valid || q.min_sj < kDueBelow;
       }
     }
     while (!count.empty() && count.back() == 0) count.pop_back();
@@ -489,9 +497,10 @@ class Smoother {
   /// (To the rounding of the products of inverse lengths: 1 − 1e-14.)
   static bool all_one(const LocalQuality& q) { return q.valid && q.min_sj >= 1.0 - 1e-14; }
 
-  /// Whether a visit of node n, at its current position, would find only rectangles.
-  bool rectangles(std::uint32_t n, const Fan& ws, Scratch& s) const {
-    return prepare(ws, s) && all_one(local_quality(pos_[n], ws, s));
+  /// The quality of node n's quads at its current position (invalid if a far corner is not a
+  /// strict left turn).
+  LocalQuality initial_quality(std::uint32_t n, const Fan& ws, Scratch& s) const {
+    return prepare(ws, s) ? local_quality(pos_[n], ws, s) : LocalQuality{false};
   }
 
   /// Tries the candidates for one node and says whether it moved. Candidates: the angle-based

@@ -109,6 +109,37 @@ TEST(Smoothing, RectangleNodesNextToAMoveAreSmoothedToo) {
   EXPECT_GT(far_moved, 0);
 }
 
+// A node whose quads all have scaled Jacobian >= 0.999 is not due in the first sweep
+// (kDueBelow): a grid perturbed by 1/250 of its step everywhere (every quad ~0.9999) is left
+// exactly as it is; one node pushed further out makes itself and its neighbours due again.
+TEST(Smoothing, NearlyRectangularNodesWaitForAMovingNeighbour) {
+  const auto ring = square_ring(8);
+  Dcel d = filled(ring);
+  perturb(d, ring.size(), 0.0005, 3);
+  ASSERT_GT(quality(d).first, 0.999);
+  ASSERT_LT(quality(d).first, 1.0 - 1e-6);
+  const Dcel before = d;
+  smooth(d, 20);
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i)
+    EXPECT_EQ(d.point(NodeId{i}), before.point(NodeId{i})) << "node " << i;
+
+  NodeId centre;
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i) {
+    const Point2 p = d.point(NodeId{i});
+    if (std::abs(p.x - 0.5) < 0.01 && std::abs(p.y - 0.5) < 0.01) centre = NodeId{i};
+  }
+  ASSERT_TRUE(centre.valid());
+  d.set_point(centre, {0.53, 0.52});
+  const Dcel pushed = d;
+  smooth(d, 20);
+  expect_valid_quad_mesh(d, ring);
+  int moved = 0;
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i)
+    if (NodeId{i} != centre && d.point(NodeId{i}) != pushed.point(NodeId{i})) ++moved;
+  EXPECT_GE(moved, 4) << "the centre's neighbours must follow it";
+  EXPECT_GT(quality(d).first, quality(pushed).first);
+}
+
 TEST(Smoothing, FallbackMeshDoesNotGetWorse) {
   std::vector<Point2> ring;
   for (int i = 0; i < 40; ++i) {
