@@ -23,14 +23,13 @@
 // one by one, and the mesh is bit for bit the same for 1, 2 or 16 threads.
 //
 // Speed and memory (docs/benchmarks.md). The link ring of an interior node (edge and diagonal
-// neighbours, counter-clockwise: 2 ids per incident quad) is built by the colouring, into one
-// flat array, and dropped again if all its quads are rectangles (it is rebuilt, outside the
-// parallel part, should a neighbour move); the coordinates are copied into a flat array, written
-// back at the end. A node is re-visited only if it or a node of one of its incident quads moved
-// by more than kSettledPoor (the moving node had a quad below kGood) or kSettledGood (it had
-// none), in score or worst scaled Jacobian, since its last visit; a smaller move is kept but
-// makes no node due. (The outcome of smooth_node is a deterministic function of exactly those
-// positions, so the due set, and the mesh, do not depend on the thread count.)
+// neighbours, counter-clockwise: 2 ids per incident quad) is built before the colouring, on all
+// threads, into one flat array of exactly the rings' size; the coordinates are copied into a
+// flat array, written back at the end. A node is re-visited only if it or a node of one of its
+// incident quads moved by more than kSettledPoor (the moving node had a quad below kGood) or
+// kSettledGood (it had none), in score or worst scaled Jacobian, since its last visit; a smaller
+// move is kept but makes no node due. (The outcome of smooth_node is a deterministic function of
+// exactly those positions, so the due set, and the mesh, do not depend on the thread count.)
 // Without a threshold the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
 // the nodes still moved in the 20th sweep; with it (3e-4, plain steps), 10% were visited in the
 // 40th and 2% moved in the 55th. A candidate is rejected at its first invalid corner or first quad
@@ -68,30 +67,29 @@ struct Fan {
   }
 };
 
-/// Appends the link ring of n to out and returns true if n is interior with >= 3 incident
-/// quads; otherwise out is left unchanged and false is returned. The outgoing half-edges come
-/// counter-clockwise, so quad j's last node C is quad j+1's first node A.
-bool interior_link(const Dcel& dcel, NodeId n, std::vector<std::uint32_t>& out) {
+/// The number of quads around n if n is interior (every incident face a quad, no boundary
+/// half-edge at n) with >= 3 of them, else 0; with out given, also writes n's link ring there
+/// (2 ids per quad). The outgoing half-edges come counter-clockwise, so quad j's last node C is
+/// quad j+1's first node A.
+std::uint32_t interior_ring(const Dcel& dcel, NodeId n, std::uint32_t* out) {
+  if (dcel.is_removed(n) || !dcel.node(n).halfedge.valid()) return 0;
   // The rotation of Dcel::for_each_outgoing, written out: no std::function call per half-edge
-  // (this loop runs once per node of a 1e6-quad mesh).
-  const std::size_t start = out.size();
+  // (this loop runs twice per node of a 1e6-quad mesh).
   const HalfedgeId first = dcel.node(n).halfedge;
   HalfedgeId h = first;
+  std::uint32_t quads = 0;
   do {
     const HalfedgeId h1 = dcel.next(h), h2 = dcel.next(h1), h3 = dcel.next(h2);
-    if (dcel.face_of(h) == kOuter || dcel.face_of(dcel.twin(h)) == kOuter || dcel.next(h3) != h) {
-      out.resize(start);
-      return false;
+    if (dcel.face_of(h) == kOuter || dcel.face_of(dcel.twin(h)) == kOuter || dcel.next(h3) != h)
+      return 0;
+    if (out != nullptr) {
+      out[2 * quads] = dcel.origin(h1).idx();
+      out[2 * quads + 1] = dcel.origin(h2).idx();
     }
-    out.push_back(dcel.origin(h1).idx());
-    out.push_back(dcel.origin(h2).idx());
+    ++quads;
     h = dcel.twin(dcel.prev(h));
   } while (h != first);
-  if (out.size() - start < 6) {
-    out.resize(start);
-    return false;
-  }
-  return true;
+  return quads >= 3 ? quads : 0;
 }
 
 /// Quads at or above this scaled Jacobian are good: a move may lower the worst incident one if
@@ -157,55 +155,94 @@ class Smoother {
     const std::uint32_t cap = dcel.node_capacity();
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
-    link_start_.assign(cap, kUnbuilt);
-    // Reserved once at the most the rings can take (a count and 2 ids per outgoing half-edge):
-    // no regrowth; what is not written is not touched (peak memory).
-    links_.reserve(std::size_t(cap) + 2 * std::size_t(dcel.halfedge_capacity()));
     dirty_.assign(cap, 0);
-    scratch_.resize(1);
+    if (threads_ > 1 && cap >= kMinParallelSetup) pool_.emplace(threads_);
+    scratch_.resize(pool_ ? pool_->size() : 1);
+    build_rings();
     colour_nodes();
   }
 
   void run(int iterations) {
     const std::uint32_t cap = std::uint32_t(pos_.size());
     // Workers only if some colour is big enough to be shared (see kMinParallel).
-    std::optional<LoopPool> pool;
     std::size_t largest = 0;
     for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c)
       largest = std::max<std::size_t>(largest, colour_begin_[c + 1] - colour_begin_[c]);
-    if (threads_ > 1 && largest >= kMinParallel) pool.emplace(threads_);
-    scratch_.resize(pool ? pool->size() : 1);
+    LoopPool* pool = pool_ && largest >= kMinParallel ? &*pool_ : nullptr;
     for (int it = 0; it < iterations; ++it) {
       check_deadline("smooth");
       bool moved = false;
       for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c) {
-        // Sequential part: who is due, and the rings not built yet (links_ only grows here).
+        // Sequential part: who is due.
         work_.clear();
         for (std::uint32_t k = colour_begin_[c]; k < colour_begin_[c + 1]; ++k) {
           const std::uint32_t n = order_[k];
           if (!dirty_[n]) continue;
           dirty_[n] = 0;
-          build_link(n);
           work_.push_back(n);
         }
         const bool last = c + 2 == colour_begin_.size();
-        if (visit(work_, last && serial_tail_ ? nullptr : pool ? &*pool : nullptr)) moved = true;
+        if (visit(work_, last && serial_tail_ ? nullptr : pool)) moved = true;
       }
       if (!moved) break;
     }
     for (std::uint32_t n = 0; n < cap; ++n)
-      if (link_start_[n] < kUnbuilt) dcel_.set_point(NodeId{n}, pos_[n]);
+      if (link_start_[n] != kNotInterior) dcel_.set_point(NodeId{n}, pos_[n]);
   }
 
  private:
-  /// link_start_ values besides a position in links_: not yet built (or dropped), not interior.
-  static constexpr std::uint32_t kUnbuilt = 0xfffffffeu, kNotInterior = 0xffffffffu;
+  /// link_start_ of a node that is not interior (no ring).
+  static constexpr std::uint32_t kNotInterior = 0xffffffffu;
   /// Colours are bytes; a node whose neighbours already use all of 0..kMaxColour-1 (valence
   /// >= 127, never seen) goes to the class kMaxColour, whose nodes are smoothed one by one.
   static constexpr std::uint8_t kMaxColour = 254, kNoColour = 255;
   /// Fewer due nodes than this are smoothed on the calling thread: waking the others would cost
   /// more than the visits (the result is the same either way).
   static constexpr std::size_t kMinParallel = 256;
+  /// Meshes of fewer nodes than this are set up (rings, first qualities) on the calling thread.
+  static constexpr std::uint32_t kMinParallelSetup = 4096;
+  /// Nodes per claim of the parallel set-up.
+  static constexpr std::size_t kSetupChunk = 1024;
+
+  /// Builds every interior node's link ring into links_ (in node id order: its quad count, then
+  /// its 2 ids per quad) and marks due the nodes with a quad below kDueBelow (not those whose
+  /// quads are all rectangles: their visit would leave them where they are). Three passes, the
+  /// first and last on the pool's threads: the ring sizes, their starts (a prefix sum), then
+  /// the rings themselves and the nodes' first qualities; the same arrays for any thread count.
+  void build_rings() {
+    const std::uint32_t cap = std::uint32_t(pos_.size());
+    link_start_.assign(cap, 0);
+    run_setup(cap, [&](std::uint32_t n, Scratch&) {
+      link_start_[n] = interior_ring(dcel_, NodeId{n}, nullptr);
+    });
+    std::size_t total = 0;
+    for (std::uint32_t n = 0; n < cap; ++n) {
+      const std::uint32_t quads = link_start_[n];
+      link_start_[n] = quads == 0 ? kNotInterior : std::uint32_t(total);
+      if (quads != 0) total += 1 + 2 * std::size_t(quads);
+    }
+    links_.resize(total);
+    run_setup(cap, [&](std::uint32_t n, Scratch& s) {
+      if (link_start_[n] == kNotInterior) return;
+      std::uint32_t* ring = links_.data() + link_start_[n];
+      ring[0] = interior_ring(dcel_, NodeId{n}, ring + 1);
+      const LocalQuality q = initial_quality(n, fan(n), s);
+      if (!all_one(q)) dirty_[n] = !q.valid || q.min_sj < kDueBelow;
+    });
+  }
+
+  /// f(n, scratch) for every node id n < cap, on the pool's threads if there is a pool; f writes
+  /// only what belongs to n.
+  template <class F>
+  void run_setup(std::uint32_t cap, const F& f) {
+    const LoopPool::Body body = [&](std::size_t begin, std::size_t end, std::size_t slot) {
+      for (std::size_t n = begin; n < end; ++n) f(std::uint32_t(n), scratch_[slot]);
+    };
+    if (pool_)
+      pool_->run(cap, kSetupChunk, body);
+    else
+      body(0, cap, 0);
+  }
   /// Nodes per claim of a parallel visit: claims stay rare, and the end of a colour waits for
   /// at most one chunk per thread.
   static constexpr std::size_t kChunk = 64;
@@ -214,16 +251,14 @@ class Smoother {
   /// takes the smallest colour no node of its incident quads has. The nodes of one colour then
   /// share no quad, and a node's visit reads only the positions of the nodes of its quads and
   /// writes only its own, so they can be smoothed in any order, or at once, with one result.
-  /// Also builds the rings, and drops again those of nodes whose quads are all rectangles
-  /// (their first visit would leave them where they are): a structured grid stores no rings;
-  /// of the others, those with a quad below kDueBelow are due for the first sweep.
+  /// Reads the rings of build_rings.
   void colour_nodes() {
     const std::uint32_t cap = std::uint32_t(pos_.size());
     std::vector<std::uint8_t> colour(cap, kNoColour);
     std::vector<std::uint32_t> count(kMaxColour + 1, 0);
     std::vector<std::uint8_t> taken;
     for (std::uint32_t n = 0; n < cap; ++n) {
-      if (!build_link(n)) continue;
+      if (link_start_[n] == kNotInterior) continue;
       const Fan ws = fan(n);
       taken.assign(std::min<std::size_t>(2 * ws.size() + 1, kMaxColour), 0);
       for (std::size_t k = 0; k < 2 * ws.size(); ++k) {
@@ -233,12 +268,6 @@ class Smoother {
       const auto free = std::find(taken.begin(), taken.end(), std::uint8_t{0});
       colour[n] = std::uint8_t(free - taken.begin());  // kMaxColour if all taken
       ++count[colour[n]];
-      const LocalQuality q = initial_quality(n, ws, scratch_[0]);
-      if (all_one(q)) {
-        drop_last_link(n);
-      } else {
-        dirty_[n] = !q.valid || q.min_sj < kDueBelow;
-      }
     }
     while (!count.empty() && count.back() == 0) count.pop_back();
     colour_begin_.assign(count.size() + 1, 0);
@@ -280,31 +309,7 @@ class Smoother {
     std::atomic_ref<std::uint8_t>(dirty_[n]).store(1, std::memory_order_relaxed);
   }
 
-  /// Makes sure node n's link ring is in links_ (appended on first need); false if n is not an
-  /// interior node. Called only outside the parallel visits.
-  bool build_link(std::uint32_t n) {
-    if (link_start_[n] != kUnbuilt) return link_start_[n] != kNotInterior;
-    const NodeId id{n};
-    const std::size_t start = links_.size();
-    links_.push_back(0);  // the ring's quad count, set below
-    if (dcel_.is_removed(id) || !dcel_.node(id).halfedge.valid() ||
-        !interior_link(dcel_, id, links_)) {
-      links_.pop_back();
-      link_start_[n] = kNotInterior;
-      return false;
-    }
-    links_[start] = std::uint32_t((links_.size() - start - 1) / 2);
-    link_start_[n] = std::uint32_t(start);
-    return true;
-  }
-
-  /// Forgets node n's ring, the last one built (it is rebuilt if n is due again).
-  void drop_last_link(std::uint32_t n) {
-    links_.resize(link_start_[n]);
-    link_start_[n] = kUnbuilt;
-  }
-
-  /// Node n's ring (built).
+  /// Node n's ring (n interior).
   [[nodiscard]] Fan fan(std::uint32_t n) const {
     const std::uint32_t* ring = links_.data() + link_start_[n];
     return {ring + 1, ring[0]};
@@ -534,8 +539,8 @@ class Smoother {
 
   Dcel& dcel_;
   std::vector<Point2> pos_;                // coordinates of every node, by node id
-  std::vector<std::uint32_t> link_start_;  // node n's ring in links_, or kUnbuilt / kNotInterior
-  std::vector<std::uint32_t> links_;       // rings as they are built: quad count, then the ids
+  std::vector<std::uint32_t> link_start_;  // node n's ring in links_, or kNotInterior
+  std::vector<std::uint32_t> links_;       // rings in node id order: quad count, then the ids
   std::vector<std::uint8_t> dirty_;        // re-visit: its neighbourhood moved since its last visit
   std::vector<std::uint32_t> order_;       // interior nodes by colour, in id order within one
   std::vector<std::uint32_t> colour_begin_;  // colour c's nodes: order_[colour_begin_[c], [c+1])
@@ -543,6 +548,7 @@ class Smoother {
   std::vector<std::uint32_t> work_;          // the due nodes of the colour being visited
   std::vector<Scratch> scratch_;             // per thread slot of the pool (0: the caller)
   int threads_;                              // threads of a parallel visit
+  std::optional<LoopPool> pool_;             // threads_ − 1 workers, for big meshes only
 };
 
 }  // namespace
