@@ -11,6 +11,8 @@ QuadMesh to_quad_mesh(const Dcel& dcel, const Attribute<HalfedgeId, std::uint32_
   QuadMesh out;
   constexpr std::uint32_t kNone = 0xffffffffu;
   std::vector<std::uint32_t> index(dcel.node_capacity(), kNone);
+  out.nodes.reserve(dcel.node_capacity());
+  out.quads.reserve(dcel.face_capacity());
   for (std::uint32_t i = 0; i < dcel.node_capacity(); ++i) {
     const NodeId n{i};
     if (dcel.is_removed(n)) continue;
@@ -27,16 +29,18 @@ QuadMesh to_quad_mesh(const Dcel& dcel, const Attribute<HalfedgeId, std::uint32_
   for (std::uint32_t i = 0; i < dcel.face_capacity(); ++i) {
     const FaceId f{i};
     if (dcel.is_removed(f)) continue;
-    const std::uint32_t size = dcel.face_size(f);
-    if (size != 4)
+    // The four half-edges walked here (no per-face vector: this loop runs a million times); a
+    // cycle of 1 or 2 half-edges would also come back to h0 after four steps.
+    const HalfedgeId h0 = dcel.face(f).halfedge, h1 = dcel.next(h0), h2 = dcel.next(h1),
+                     h3 = dcel.next(h2);
+    if (dcel.next(h3) != h0 || h1 == h0 || h2 == h0)
       throw std::logic_error("to_quad_mesh: face " + std::to_string(i) + " has " +
-                             std::to_string(size) + " half-edges, not 4 (not a quad)");
+                             std::to_string(dcel.face_size(f)) + " half-edges, not 4 (not a quad)");
     if (!dcel.inner_cycles(f).empty())
       throw std::logic_error("to_quad_mesh: face " + std::to_string(i) +
                              " still has an inner (hole) cycle, not a quad");
-    const std::vector<NodeId> nodes = dcel.face_nodes(f);
-    out.quads.push_back(
-        {node_index(nodes[0]), node_index(nodes[1]), node_index(nodes[2]), node_index(nodes[3])});
+    out.quads.push_back({node_index(dcel.origin(h0)), node_index(dcel.origin(h1)),
+                         node_index(dcel.origin(h2)), node_index(dcel.origin(h3))});
   }
 
   for (std::uint32_t i = 0; i < dcel.halfedge_capacity(); ++i) {
