@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <unordered_map>
+#include <vector>
 
 namespace quadra::mesh {
 
@@ -26,13 +26,14 @@ struct Cycle {
   }
 };
 
-struct CycleHash {
-  std::size_t operator()(const Cycle& c) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull ^ c.n;
-    for (std::uint32_t i = 0; i < c.n; ++i) h = (h ^ c.v[i]) * 0x100000001b3ull;
-    return std::size_t(h ^ (h >> 29));
-  }
-};
+std::uint64_t hash_of(const Cycle& c) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull ^ c.n;
+  for (std::uint32_t i = 0; i < c.n; ++i) h = (h ^ c.v[i]) * 0x100000001b3ull;
+  return h ^ (h >> 29);
+}
+
+/// No memo entry (an index into the search's pieces).
+constexpr std::uint32_t kNoPiece = 0xffffffffu;
 
 /// A candidate quadrangulation of a sub-polygon: quads over the shared point array, either its
 /// own (a quad, a centre pattern) or the union of two memoized pieces (a chord split; the
@@ -40,8 +41,8 @@ struct CycleHash {
 struct Candidate {
   std::array<PlanQuad, kMaxTemplateNodes / 2> quads{};  // own quads (none for a split), no heap
   std::size_t own = 0;                                  // how many of quads are set
-  const Candidate* first = nullptr;  // split: the pieces, owned by the memo (stable nodes)
-  const Candidate* second = nullptr;
+  std::uint32_t first = kNoPiece;  // split: the pieces, indices of memo entries
+  std::uint32_t second = kNoPiece;
   std::size_t count = 0;  // number of quads
   double min_sj = -2.0;   // minimum scaled Jacobian; -2 = no valid candidate
   double sum_sj = 0.0;    // sum of scaled Jacobians (tie-breaker: the mean)
@@ -49,29 +50,81 @@ struct Candidate {
   [[nodiscard]] double score() const {
     return min_sj + 1e-3 * sum_sj / double(std::max<std::size_t>(1, count));
   }
-  void append_to(std::vector<PlanQuad>& out) const {
-    if (first != nullptr) {
-      first->append_to(out);
-      second->append_to(out);
-    } else {
-      out.insert(out.end(), quads.begin(), quads.begin() + std::ptrdiff_t(own));
-    }
-  }
 };
 
-/// Buckets reserved for the memo and the chord table of one search (no rehash in most).
+/// A memoized piece: the sub-polygon and its best candidate.
+struct Piece {
+  Cycle cycle;
+  Candidate best;
+};
+
+/// Open-addressing hash table of indices (kNoPiece: empty slot), linear probing, at most half
+/// full; its slots and the pieces are kept from one search to the next of the same thread, so
+/// that a face's search allocates nothing once the first faces have grown them (a decagon's
+/// search memoizes about 200 pieces; at 1e6 quads on norway 7 000 decagons were searched).
+class IndexTable {
+ public:
+  void clear(std::size_t expected) {
+    std::size_t cap = 16;
+    while (cap < 2 * expected) cap *= 2;
+    if (slots_.size() < cap) slots_.resize(cap);
+    std::fill(slots_.begin(), slots_.end(), kNoPiece);
+    used_ = 0;
+  }
+  /// The slot of key (hash h): the one holding an index whose entry `is(index)` matches, or the
+  /// empty one where it would go.
+  template <class Is>
+  std::uint32_t& slot(std::uint64_t h, const Is& is) {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t k = std::size_t(h) & mask;; k = (k + 1) & mask)
+      if (slots_[k] == kNoPiece || is(slots_[k])) return slots_[k];
+  }
+  /// Records that an empty slot was just filled; doubles the table (rehash by hash_at) when
+  /// half full. Slot references are invalid afterwards.
+  template <class HashAt>
+  void filled(const HashAt& hash_at) {
+    if (2 * ++used_ <= slots_.size()) return;
+    std::vector<std::uint32_t> old(slots_.size() * 2, kNoPiece);
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (const std::uint32_t i : old) {
+      if (i == kNoPiece) continue;
+      std::size_t k = std::size_t(hash_at(i)) & mask;
+      while (slots_[k] != kNoPiece) k = (k + 1) & mask;
+      slots_[k] = i;
+    }
+  }
+
+ private:
+  std::vector<std::uint32_t> slots_;
+  std::size_t used_ = 0;
+};
+
+/// Pieces a search usually memoizes at most (the tables start this big).
 constexpr std::size_t kMemoReserve = 512;
+
+/// One thread's memo and chord tables, reused by its searches.
+struct SearchStore {
+  std::vector<Piece> pieces;
+  IndexTable memo;                                                             // cycles -> pieces
+  std::vector<std::pair<std::uint64_t, std::array<std::uint32_t, 2>>> chords;  // (a, b, m) -> nodes
+  IndexTable chord_index;                                                      // keys -> chords
+};
 
 class TemplateSearch {
  public:
-  explicit TemplateSearch(const std::vector<Point2>& ring) : pts_(ring) {
-    memo_.reserve(kMemoReserve);  // a decagon's search visits a few hundred pieces
-    chords_.reserve(kMemoReserve);
+  explicit TemplateSearch(const std::vector<Point2>& ring) : pts_(ring), store_(thread_store()) {
+    store_.pieces.clear();
+    store_.memo.clear(kMemoReserve);
+    store_.chords.clear();
+    store_.chord_index.clear(kMemoReserve);
   }
 
-  /// The best candidate of poly; the reference stays valid while the search lives.
-  const Candidate& best(const Cycle& poly) {
-    if (auto it = memo_.find(poly); it != memo_.end()) return it->second;
+  /// The memo entry (an index into pieces()) of poly's best candidate.
+  std::uint32_t best(const Cycle& poly) {
+    const std::uint64_t h = hash_of(poly);
+    auto& pieces = store_.pieces;
+    if (const std::uint32_t i = slot_of(poly, h); i != kNoPiece) return i;
     Candidate best;
     if (poly.size() == 4) {
       const PlanQuad q{poly[0], poly[1], poly[2], poly[3]};
@@ -80,10 +133,26 @@ class TemplateSearch {
       centre_patterns(poly, best);
       chord_splits(poly, best);
     }
-    return memo_.emplace(poly, std::move(best)).first->second;
+    // The recursion above may have grown the table: the slot is looked up again.
+    const auto index = std::uint32_t(pieces.size());
+    pieces.push_back({poly, best});
+    slot_of(poly, h) = index;
+    store_.memo.filled([&](std::uint32_t i) { return hash_of(pieces[i].cycle); });
+    return index;
   }
 
+  [[nodiscard]] const Candidate& piece(std::uint32_t i) const { return store_.pieces[i].best; }
   [[nodiscard]] const std::vector<Point2>& points() const { return pts_; }
+
+  /// The quads of piece i's candidate, in order (a split's first piece, then its second).
+  void append_quads(const Candidate& c, std::vector<PlanQuad>& out) const {
+    if (c.first != kNoPiece) {
+      append_quads(piece(c.first), out);
+      append_quads(piece(c.second), out);
+    } else {
+      out.insert(out.end(), c.quads.begin(), c.quads.begin() + std::ptrdiff_t(c.own));
+    }
+  }
 
  private:
   static void keep_better(Candidate& best, Candidate&& c) {
@@ -169,7 +238,7 @@ class TemplateSearch {
   void split(const Cycle& poly, std::size_t i, std::size_t j, std::size_t m, Candidate& best) {
     const double bound = best.min_sj;
     const std::size_t n = poly.size();
-    const std::array<std::uint32_t, 2>& inner = chord_nodes(poly[i], poly[(i + j) % n], m);
+    const std::array<std::uint32_t, 2> inner = chord_nodes(poly[i], poly[(i + j) % n], m);
     const bool flip = poly[(i + j) % n] < poly[i];
     auto inner_at = [&](std::size_t k) { return inner[flip ? m - 2 - k : k]; };  // a -> b order
     Cycle left, right;
@@ -177,13 +246,14 @@ class TemplateSearch {
     for (std::size_t k = m - 1; k-- > 0;) left.push_back(inner_at(k));
     for (std::size_t k = j; k <= n; ++k) right.push_back(poly[(i + k) % n]);
     for (std::size_t k = 0; k + 1 < m; ++k) right.push_back(inner_at(k));
-    const Candidate& l = this->best(left);
-    if (!l.valid() || l.min_sj <= bound) return;
-    const Candidate& r = this->best(right);
+    const std::uint32_t li = this->best(left);
+    if (!piece(li).valid() || piece(li).min_sj <= bound) return;
+    const std::uint32_t ri = this->best(right);
+    const Candidate &l = piece(li), &r = piece(ri);
     if (!r.valid() || r.min_sj <= bound) return;
     Candidate c;
-    c.first = &l;
-    c.second = &r;
+    c.first = li;
+    c.second = ri;
     c.count = l.count + r.count;
     c.min_sj = std::min(l.min_sj, r.min_sj);
     c.sum_sj = l.sum_sj + r.sum_sj;
@@ -193,34 +263,51 @@ class TemplateSearch {
   /// The m − 1 (at most 2) interior nodes of the chord between a and b, from the lower index to
   /// the higher, shared by every piece that uses the chord so that pieces repeat exactly and the
   /// memo finds them.
-  const std::array<std::uint32_t, 2>& chord_nodes(std::uint32_t a, std::uint32_t b, std::size_t m) {
+  std::array<std::uint32_t, 2> chord_nodes(std::uint32_t a, std::uint32_t b, std::size_t m) {
     // Indices stay far below 2^28 (a ring of at most 10 nodes and its search's points).
     const std::uint64_t key =
         (std::uint64_t(std::min(a, b)) << 34) | (std::uint64_t(std::max(a, b)) << 4) | m;
-    auto [it, fresh] = chords_.try_emplace(key);
-    if (fresh) {
-      const Point2 p = pts_[std::min(a, b)], q = pts_[std::max(a, b)];
-      for (std::size_t k = 1; k < m; ++k) {
-        const double t = double(k) / double(m);
-        it->second[k - 1] = add_point({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-      }
+    auto& chords = store_.chords;
+    const std::uint64_t h = key * 0x9e3779b97f4a7c15ull;
+    std::uint32_t& slot =
+        store_.chord_index.slot(h, [&](std::uint32_t i) { return chords[i].first == key; });
+    if (slot != kNoPiece) return chords[slot].second;
+    std::array<std::uint32_t, 2> nodes{};
+    const Point2 p = pts_[std::min(a, b)], q = pts_[std::max(a, b)];
+    for (std::size_t k = 1; k < m; ++k) {
+      const double t = double(k) / double(m);
+      nodes[k - 1] = add_point({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
     }
-    return it->second;
+    slot = std::uint32_t(chords.size());
+    chords.push_back({key, nodes});
+    store_.chord_index.filled(
+        [&](std::uint32_t i) { return chords[i].first * 0x9e3779b97f4a7c15ull; });
+    return chords.back().second;
+  }
+
+  /// The memo slot of poly (hash h): holding its piece's index, or kNoPiece where it would go.
+  std::uint32_t& slot_of(const Cycle& poly, std::uint64_t h) {
+    return store_.memo.slot(h, [&](std::uint32_t i) { return store_.pieces[i].cycle == poly; });
+  }
+
+  static SearchStore& thread_store() {
+    thread_local SearchStore store;
+    return store;
   }
 
   std::vector<Point2> pts_;
-  std::unordered_map<Cycle, Candidate, CycleHash> memo_;
-  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> chords_;  // (a, b, m) -> nodes
+  SearchStore& store_;
 };
 
 /// The plan of a candidate, keeping only the interior points its quads use.
-FillPlan to_plan(const std::vector<Point2>& pts, std::size_t nb, const Candidate& c) {
+FillPlan to_plan(const TemplateSearch& search, std::size_t nb, const Candidate& c) {
+  const std::vector<Point2>& pts = search.points();
   FillPlan plan;
   plan.points.assign(pts.begin(), pts.begin() + std::ptrdiff_t(nb));
   plan.num_boundary = std::uint32_t(nb);
   std::vector<PlanQuad> quads;
   quads.reserve(c.count);
-  c.append_to(quads);
+  search.append_quads(c, quads);
   std::vector<std::uint32_t> remap(pts.size(), 0xffffffffu);
   for (PlanQuad q : quads) {
     for (auto& v : q) {
@@ -244,9 +331,9 @@ std::optional<FillPlan> best_template_plan(const std::vector<Point2>& ring) {
   TemplateSearch search(ring);
   Cycle poly;
   for (std::size_t i = 0; i < n; ++i) poly.push_back(std::uint32_t(i));
-  const Candidate& best = search.best(poly);
+  const Candidate& best = search.piece(search.best(poly));
   if (!best.valid()) return std::nullopt;
-  return to_plan(search.points(), n, best);
+  return to_plan(search, n, best);
 }
 
 }  // namespace quadra::mesh
