@@ -32,6 +32,12 @@ std::uint64_t hash_of(const Cycle& c) {
   return h ^ (h >> 29);
 }
 
+/// A 64-bit key's hash, its high bits folded into the low ones that pick the slot.
+std::uint64_t mix(std::uint64_t key) {
+  const std::uint64_t h = key * 0x9e3779b97f4a7c15ull;
+  return h ^ (h >> 29);
+}
+
 /// No memo entry (an index into the search's pieces).
 constexpr std::uint32_t kNoPiece = 0xffffffffu;
 
@@ -67,8 +73,7 @@ class IndexTable {
   void clear(std::size_t expected) {
     std::size_t cap = 16;
     while (cap < 2 * expected) cap *= 2;
-    if (slots_.size() < cap) slots_.resize(cap);
-    std::fill(slots_.begin(), slots_.end(), kNoPiece);
+    slots_.assign(cap, kNoPiece);  // within the capacity a bigger search left: no allocation
     used_ = 0;
   }
   /// The slot of key (hash h): the one holding an index whose entry `is(index)` matches, or the
@@ -268,7 +273,7 @@ class TemplateSearch {
     const std::uint64_t key =
         (std::uint64_t(std::min(a, b)) << 34) | (std::uint64_t(std::max(a, b)) << 4) | m;
     auto& chords = store_.chords;
-    const std::uint64_t h = key * 0x9e3779b97f4a7c15ull;
+    const std::uint64_t h = mix(key);
     std::uint32_t& slot =
         store_.chord_index.slot(h, [&](std::uint32_t i) { return chords[i].first == key; });
     if (slot != kNoPiece) return chords[slot].second;
@@ -280,8 +285,7 @@ class TemplateSearch {
     }
     slot = std::uint32_t(chords.size());
     chords.push_back({key, nodes});
-    store_.chord_index.filled(
-        [&](std::uint32_t i) { return chords[i].first * 0x9e3779b97f4a7c15ull; });
+    store_.chord_index.filled([&](std::uint32_t i) { return mix(chords[i].first); });
     return chords.back().second;
   }
 

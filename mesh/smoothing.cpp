@@ -23,19 +23,20 @@
 // one by one, and the mesh is bit for bit the same for 1, 2 or 16 threads.
 //
 // Speed and memory (docs/benchmarks.md). The link ring of an interior node (edge and diagonal
-// neighbours, counter-clockwise: 2 ids per incident quad) is built before the colouring, on all
-// threads, into one flat array of exactly the rings' size; the coordinates are copied into a
-// flat array, written back at the end. A node is re-visited only if it or a node of one of its
-// incident quads moved by more than kSettledPoor (the moving node had a quad below kGood) or
-// kSettledGood (it had none), in score or worst scaled Jacobian, since its last visit; a smaller
-// move is kept but makes no node due. (The outcome of smooth_node is a deterministic function of
-// exactly those positions, so the due set, and the mesh, do not depend on the thread count.)
-// Without a threshold the sweeps would chase gains of 1e-6 for ever: at 1e5 quads on norway, 86% of
-// the nodes still moved in the 20th sweep; with it (3e-4, plain steps), 10% were visited in the
-// 40th and 2% moved in the 55th. A candidate is rejected at its first invalid corner or first quad
-// below the old minimum (the acceptance test needs both to fail), which is again the same decision
-// as computing everything. The angle target needs no trigonometry and the scaled Jacobians use
-// inverse edge lengths, each edge P-A inverted once per candidate.
+// neighbours, counter-clockwise: 2 ids per incident quad) is built before the colouring (on all
+// threads for meshes of kMinParallelSetup nodes or more), into one flat array of exactly the
+// rings' size; the coordinates are copied into a flat array, written back at the end. A node is
+// re-visited only if it or a node of one of its incident quads moved by more than kSettledPoor (the
+// moving node had a quad below kGood) or kSettledGood (it had none), in score or worst scaled
+// Jacobian, since its last visit; a smaller move is kept but makes no node due. (The outcome of
+// smooth_node is a deterministic function of exactly those positions, so the due set, and the mesh,
+// do not depend on the thread count.) Without a threshold the sweeps would chase gains of 1e-6 for
+// ever: at 1e5 quads on norway, 86% of the nodes still moved in the 20th sweep; with it (3e-4,
+// plain steps), 10% were visited in the 40th and 2% moved in the 55th. A candidate is rejected at
+// its first invalid corner or first quad below the old minimum (the acceptance test needs both to
+// fail), which is again the same decision as computing everything. The angle target needs no
+// trigonometry and the scaled Jacobians use inverse edge lengths, each edge P-A inverted once per
+// candidate.
 #include "mesh/smoothing.hpp"
 
 #include <algorithm>
@@ -156,7 +157,7 @@ class Smoother {
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
     dirty_.assign(cap, 0);
-    if (threads_ > 1 && cap >= kMinParallelSetup) pool_.emplace(threads_);
+    if (threads_ > 1 && cap >= kMinParallel) pool_.emplace(threads_);
     scratch_.resize(pool_ ? pool_->size() : 1);
     build_rings();
     colour_nodes();
@@ -200,7 +201,7 @@ class Smoother {
   /// more than the visits (the result is the same either way).
   static constexpr std::size_t kMinParallel = 256;
   /// Meshes of fewer nodes than this are set up (rings, first qualities) on the calling thread.
-  static constexpr std::uint32_t kMinParallelSetup = 4096;
+  static constexpr std::uint32_t kMinParallelSetup = 1024;
   /// Nodes per claim of the parallel set-up.
   static constexpr std::size_t kSetupChunk = 1024;
 
@@ -238,7 +239,7 @@ class Smoother {
     const LoopPool::Body body = [&](std::size_t begin, std::size_t end, std::size_t slot) {
       for (std::size_t n = begin; n < end; ++n) f(std::uint32_t(n), scratch_[slot]);
     };
-    if (pool_)
+    if (pool_ && cap >= kMinParallelSetup)
       pool_->run(cap, kSetupChunk, body);
     else
       body(0, cap, 0);
@@ -548,7 +549,7 @@ class Smoother {
   std::vector<std::uint32_t> work_;          // the due nodes of the colour being visited
   std::vector<Scratch> scratch_;             // per thread slot of the pool (0: the caller)
   int threads_;                              // threads of a parallel visit
-  std::optional<LoopPool> pool_;             // threads_ − 1 workers, for big meshes only
+  std::optional<LoopPool> pool_;  // threads_ − 1 workers (none for one thread or a tiny mesh)
 };
 
 }  // namespace

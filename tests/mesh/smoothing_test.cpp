@@ -80,9 +80,9 @@ TEST(Smoothing, PerfectGridStaysPerfect) {
   EXPECT_NEAR(quality(d).first, 1.0, 1e-12);
 }
 
-// Nodes whose quads are all rectangles store no link ring at first (smoothing.cpp); when a
-// neighbour moves, their quads stop being rectangles and their rings must be rebuilt: here the
-// nodes two steps from the one perturbed node start on rectangles and must move too.
+// Nodes whose quads are all rectangles are not due at first (smoothing.cpp); when a neighbour
+// moves, their quads stop being rectangles and they must be visited: here the nodes two steps
+// from the one perturbed node start on rectangles and must move too.
 TEST(Smoothing, RectangleNodesNextToAMoveAreSmoothedToo) {
   const auto ring = square_ring(8);
   Dcel d = filled(ring);
@@ -111,7 +111,8 @@ TEST(Smoothing, RectangleNodesNextToAMoveAreSmoothedToo) {
 
 // A node whose quads all have scaled Jacobian >= 0.999 is not due in the first sweep
 // (kDueBelow): a grid perturbed by 1/250 of its step everywhere (every quad ~0.9999) is left
-// exactly as it is; one node pushed further out makes itself and its neighbours due again.
+// exactly as it is; one node pushed further out is due, and the nodes two steps from it, which
+// share no quad with it, become due once its neighbours move.
 TEST(Smoothing, NearlyRectangularNodesWaitForAMovingNeighbour) {
   const auto ring = square_ring(8);
   Dcel d = filled(ring);
@@ -133,10 +134,13 @@ TEST(Smoothing, NearlyRectangularNodesWaitForAMovingNeighbour) {
   const Dcel pushed = d;
   smooth(d, 20);
   expect_valid_quad_mesh(d, ring);
-  int moved = 0;
-  for (std::uint32_t i = 0; i < d.node_capacity(); ++i)
-    if (NodeId{i} != centre && d.point(NodeId{i}) != pushed.point(NodeId{i})) ++moved;
-  EXPECT_GE(moved, 4) << "the centre's neighbours must follow it";
+  int far_moved = 0;  // nodes about 2 grid steps (0.25) from the centre, Chebyshev distance
+  for (std::uint32_t i = 0; i < d.node_capacity(); ++i) {
+    const Point2 p = pushed.point(NodeId{i});
+    const double dist = std::max(std::abs(p.x - 0.5), std::abs(p.y - 0.5));
+    if (std::abs(dist - 0.25) < 0.01 && d.point(NodeId{i}) != p) ++far_moved;
+  }
+  EXPECT_GT(far_moved, 0) << "moves must make the nodes of the movers' quads due";
   EXPECT_GT(quality(d).first, quality(pushed).first);
 }
 
@@ -171,7 +175,8 @@ TEST(Smoothing, DeterministicAndBoundaryFixed) {
 
 // One colour's nodes are smoothed on several threads: the same points for 1, 2 and 3 threads,
 // and each still never lowers validity (all quads strictly convex, worst quality not lower).
-// 40 x 40 cells: each colour has hundreds of nodes, enough to be shared between threads.
+// 40 x 40 cells: each colour has hundreds of nodes, enough to be shared between threads, and
+// the 1681 nodes are set up on several threads too (kMinParallelSetup).
 TEST(Smoothing, SameResultForAnyThreadCountAndStillValid) {
   const auto ring = square_ring(40);
   Dcel start = filled(ring);
@@ -194,7 +199,8 @@ TEST(Smoothing, SameResultForAnyThreadCountAndStillValid) {
       ASSERT_EQ(out[0].point(NodeId{i}), out[k].point(NodeId{i})) << k + 1 << " threads";
 }
 
-// Every accepted move raises one sum of quad scores, and gains under kSettled make no node due:
+// Every accepted move raises one sum of quad scores, and gains under kSettledGood (kSettledPoor
+// next to a quad below 0.8) make no node due:
 // the sweeps settle. On a perturbed 20 x 20 grid they stop before 200 sweeps (more allowed gives
 // the same points), and 3 sweeps give a different, worse mesh (the cap is not what stops them).
 TEST(Smoothing, SweepsSettleBeforeTheCap) {
