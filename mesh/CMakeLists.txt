@@ -6,3 +6,7 @@ target_link_libraries(quadra_mesh PUBLIC quadra_geometry PRIVATE CGAL::CGAL PkgC
 # Threads: smoothing visits the nodes of one colour on several threads (mesh/smoothing.cpp).
 find_package(Threads REQUIRED)
 target_link_libraries(quadra_mesh PRIVATE Threads::Threads)
+# The mesher takes square roots of sums of squares and never reads errno: without it the
+# compiler emits the bare instruction (no check and library call per root) and may vectorize;
+# the results are the same bits. Smoothing at 1e6 quads on norway: 11% faster.
+target_compile_options(quadra_mesh PRIVATE -fno-math-errno)
