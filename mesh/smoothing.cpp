@@ -43,6 +43,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <thread>
@@ -156,7 +157,7 @@ class Smoother {
     const std::uint32_t cap = dcel.node_capacity();
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
-    dirty_.assign(cap, 0);
+    first_due_.assign(cap, 0);
     if (threads_ > 1 && cap >= kMinParallel) pool_.emplace(threads_);
     scratch_.resize(pool_ ? pool_->size() : 1);
     build_rings();
@@ -174,13 +175,16 @@ class Smoother {
       check_deadline("smooth");
       bool moved = false;
       for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c) {
-        // Sequential part: who is due.
+        // Sequential part: who is due (a pass over the colour's flags, eight at a time where
+        // none is set: late sweeps have few due nodes).
         work_.clear();
-        for (std::uint32_t k = colour_begin_[c]; k < colour_begin_[c + 1]; ++k) {
-          const std::uint32_t n = order_[k];
-          if (!dirty_[n]) continue;
-          dirty_[n] = 0;
-          work_.push_back(n);
+        const std::uint32_t end = colour_begin_[c + 1];
+        for (std::uint32_t k = colour_begin_[c]; k < end; ++k) {
+          while (k + 8 <= end && none_of_eight(k)) k += 8;
+          if (k == end) break;
+          if (!due_[k]) continue;
+          due_[k] = 0;
+          work_.push_back(order_[k]);
         }
         const bool last = c + 2 == colour_begin_.size();
         if (visit(work_, last && serial_tail_ ? nullptr : pool)) moved = true;
@@ -228,7 +232,7 @@ class Smoother {
       std::uint32_t* ring = links_.data() + link_start_[n];
       ring[0] = interior_ring(dcel_, NodeId{n}, ring + 1);
       const LocalQuality q = initial_quality(n, fan(n), s);
-      if (!all_one(q)) dirty_[n] = !q.valid || q.min_sj < kDueBelow;
+      if (!all_one(q)) first_due_[n] = !q.valid || q.min_sj < kDueBelow;
     });
   }
 
@@ -279,10 +283,25 @@ class Smoother {
     std::vector<std::uint32_t> next(colour_begin_.begin(), colour_begin_.end() - 1);
     for (std::uint32_t n = 0; n < cap; ++n)
       if (colour[n] != kNoColour) order_[next[colour[n]]++] = n;
+    // The due flags by place in order_ (one more: where nodes that are not interior point).
+    rank_.assign(cap, std::uint32_t(order_.size()));
+    due_.assign(order_.size() + 1, 0);
+    for (std::uint32_t k = 0; k < order_.size(); ++k) {
+      rank_[order_[k]] = k;
+      due_[k] = first_due_[order_[k]];
+    }
+    first_due_ = {};
+  }
+
+  /// Whether none of the eight due flags from place k is set.
+  [[nodiscard]] bool none_of_eight(std::uint32_t k) const {
+    std::uint64_t word;
+    std::memcpy(&word, due_.data() + k, sizeof word);
+    return word == 0;
   }
 
   /// Visits the due nodes of one colour (on the pool's threads if given and worth it); true
-  /// if one moved. Dirty flags set here concern nodes of other colours (and the visited node
+  /// if one moved. Due flags set here concern nodes of other colours (and the visited node
   /// itself), so they are read only after this returns; several threads may set one flag, hence
   /// the atomic stores.
   bool visit(const std::vector<std::uint32_t>& work, LoopPool* pool) {
@@ -293,9 +312,9 @@ class Smoother {
         const std::uint32_t n = work[i];
         if (smooth_node(n, scratch_[slot]) != Visit::kMoved) continue;
         any = true;
-        mark_dirty(n);
+        mark_due(n);
         const Fan ws = fan(n);
-        for (std::size_t k = 0; k < 2 * ws.size(); ++k) mark_dirty(ws.link[k]);
+        for (std::size_t k = 0; k < 2 * ws.size(); ++k) mark_due(ws.link[k]);
       }
       if (any) moved.store(true, std::memory_order_relaxed);
     };
@@ -306,8 +325,8 @@ class Smoother {
     return moved.load(std::memory_order_relaxed);
   }
 
-  void mark_dirty(std::uint32_t n) {
-    std::atomic_ref<std::uint8_t>(dirty_[n]).store(1, std::memory_order_relaxed);
+  void mark_due(std::uint32_t n) {
+    std::atomic_ref<std::uint8_t>(due_[rank_[n]]).store(1, std::memory_order_relaxed);
   }
 
   /// Node n's ring (n interior).
@@ -542,8 +561,10 @@ class Smoother {
   std::vector<Point2> pos_;                // coordinates of every node, by node id
   std::vector<std::uint32_t> link_start_;  // node n's ring in links_, or kNotInterior
   std::vector<std::uint32_t> links_;       // rings in node id order: quad count, then the ids
-  std::vector<std::uint8_t> dirty_;        // re-visit: its neighbourhood moved since its last visit
-  std::vector<std::uint32_t> order_;       // interior nodes by colour, in id order within one
+  std::vector<std::uint8_t> first_due_;    // due for the first sweep, by node id (until coloured)
+  std::vector<std::uint32_t> rank_;        // node n's place in order_ (order_.size(): not interior)
+  std::vector<std::uint8_t> due_;     // by place in order_: its neighbourhood moved since its visit
+  std::vector<std::uint32_t> order_;  // interior nodes by colour, in id order within one
   std::vector<std::uint32_t> colour_begin_;  // colour c's nodes: order_[colour_begin_[c], [c+1])
   bool serial_tail_ = false;                 // the last colour is kMaxColour (visited serially)
   std::vector<std::uint32_t> work_;          // the due nodes of the colour being visited
