@@ -310,6 +310,7 @@ class Smoother {
       bool any = false;
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t n = work[i];
+        if (i + kLookAhead < end) prefetch_ring(work[i + kLookAhead]);
         if (smooth_node(n, scratch_[slot]) != Visit::kMoved) continue;
         any = true;
         mark_due(n);
@@ -323,6 +324,17 @@ class Smoother {
     else
       body(0, work.size(), 0);
     return moved.load(std::memory_order_relaxed);
+  }
+
+  /// Visits ahead whose ring coordinates are fetched into the cache while this one runs.
+  static constexpr std::size_t kLookAhead = 2;
+
+  /// Asks for node n's position and its ring's coordinates (the due nodes of a colour are far
+  /// apart: gathering a ring waited on memory for most of prepare's time at 1e6 quads).
+  void prefetch_ring(std::uint32_t n) const {
+    const Fan ws = fan(n);
+    __builtin_prefetch(&pos_[n]);
+    for (std::size_t k = 0; k < 2 * ws.size(); ++k) __builtin_prefetch(&pos_[ws.link[k]]);
   }
 
   void mark_due(std::uint32_t n) {
