@@ -44,6 +44,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <span>
 #include <thread>
@@ -154,7 +155,7 @@ struct Scratch {
 class Smoother {
  public:
   Smoother(Dcel& dcel, int threads) : dcel_(dcel), threads_(resolve_threads(threads)) {
-    const std::uint32_t cap = dcel.node_capacity();
+    const std::uint32_t cap = cap_ = dcel.node_capacity();
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
     first_due_.assign(cap, 0);
@@ -165,7 +166,7 @@ class Smoother {
   }
 
   void run(int iterations) {
-    const std::uint32_t cap = std::uint32_t(pos_.size());
+    const std::uint32_t cap = cap_;
     // Workers only if some colour is big enough to be shared (see kMinParallel).
     std::size_t largest = 0;
     for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c)
@@ -215,7 +216,7 @@ class Smoother {
   /// first and last on the pool's threads: the ring sizes, their starts (a prefix sum), then
   /// the rings themselves and the nodes' first qualities; the same arrays for any thread count.
   void build_rings() {
-    const std::uint32_t cap = std::uint32_t(pos_.size());
+    const std::uint32_t cap = cap_;
     link_start_.assign(cap, 0);
     run_setup(cap, [&](std::uint32_t n, Scratch&) {
       link_start_[n] = interior_ring(dcel_, NodeId{n}, nullptr);
@@ -226,10 +227,12 @@ class Smoother {
       link_start_[n] = quads == 0 ? kNotInterior : std::uint32_t(total);
       if (quads != 0) total += 1 + 2 * std::size_t(quads);
     }
-    links_.resize(total);
+    // Not value-initialized: every entry is written below, so its pages are first touched (and
+    // faulted in) by the pass on all threads, not by a zeroing pass on this one.
+    links_ = std::make_unique_for_overwrite<std::uint32_t[]>(total);
     run_setup(cap, [&](std::uint32_t n, Scratch& s) {
       if (link_start_[n] == kNotInterior) return;
-      std::uint32_t* ring = links_.data() + link_start_[n];
+      std::uint32_t* ring = links_.get() + link_start_[n];
       ring[0] = interior_ring(dcel_, NodeId{n}, ring + 1);
       const LocalQuality q = initial_quality(n, fan(n), s);
       if (!all_one(q)) first_due_[n] = !q.valid || q.min_sj < kDueBelow;
@@ -258,7 +261,7 @@ class Smoother {
   /// writes only its own, so they can be smoothed in any order, or at once, with one result.
   /// Reads the rings of build_rings.
   void colour_nodes() {
-    const std::uint32_t cap = std::uint32_t(pos_.size());
+    const std::uint32_t cap = cap_;
     std::vector<std::uint8_t> colour(cap, kNoColour);
     std::vector<std::uint32_t> count(kMaxColour + 1, 0);
     std::vector<std::uint8_t> taken;
@@ -343,7 +346,7 @@ class Smoother {
 
   /// Node n's ring (n interior).
   [[nodiscard]] Fan fan(std::uint32_t n) const {
-    const std::uint32_t* ring = links_.data() + link_start_[n];
+    const std::uint32_t* ring = links_.get() + link_start_[n];
     return {ring + 1, ring[0]};
   }
 
@@ -570,11 +573,12 @@ class Smoother {
   }
 
   Dcel& dcel_;
-  std::vector<Point2> pos_;                // coordinates of every node, by node id
-  std::vector<std::uint32_t> link_start_;  // node n's ring in links_, or kNotInterior
-  std::vector<std::uint32_t> links_;       // rings in node id order: quad count, then the ids
-  std::vector<std::uint8_t> first_due_;    // due for the first sweep, by node id (until coloured)
-  std::vector<std::uint32_t> rank_;        // node n's place in order_ (order_.size(): not interior)
+  std::uint32_t cap_ = 0;                   // node capacity of the dcel
+  std::vector<Point2> pos_;                 // coordinates of every node, by node id
+  std::vector<std::uint32_t> link_start_;   // node n's ring in links_, or kNotInterior
+  std::unique_ptr<std::uint32_t[]> links_;  // rings in node id order: quad count, then the ids
+  std::vector<std::uint8_t> first_due_;     // due for the first sweep, by node id (until coloured)
+  std::vector<std::uint32_t> rank_;   // node n's place in order_ (order_.size(): not interior)
   std::vector<std::uint8_t> due_;     // by place in order_: its neighbourhood moved since its visit
   std::vector<std::uint32_t> order_;  // interior nodes by colour, in id order within one
   std::vector<std::uint32_t> colour_begin_;  // colour c's nodes: order_[colour_begin_[c], [c+1])
