@@ -110,8 +110,8 @@ constexpr double kSettledGood = 2e-3, kSettledPoor = 5e-4;
 
 /// Steps towards a target, tried in this order: twice the way first (over-relaxation: a sweep
 /// moves a node about as far as the next sweeps would have, so fewer sweeps are needed; measured
-/// on the 9 non-orthogonal shared polygons at 1e4 and 1e5 quads with kSettled = 1e-3: 36% fewer
-/// quality evaluations than 3e-4 without it, the means within −0.0002 … +0.0006, p01 within
+/// on the 9 non-orthogonal shared polygons at 1e4 and 1e5 quads with one threshold of 1e-3: 36%
+/// fewer quality evaluations than 3e-4 without it, the means within −0.0002 … +0.0006, p01 within
 /// 0.01), then the target itself, then backtracking.
 constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
 
