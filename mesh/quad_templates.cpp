@@ -125,7 +125,7 @@ class TemplateSearch {
     store_.chord_index.clear(kMemoReserve);
   }
 
-  /// The memo entry (an index into pieces()) of poly's best candidate.
+  /// The memo entry of poly's best candidate (an index for piece()).
   std::uint32_t best(const Cycle& poly) {
     const std::uint64_t h = hash_of(poly);
     auto& pieces = store_.pieces;

@@ -46,7 +46,6 @@
 #include <cstring>
 #include <memory>
 #include <optional>
-#include <span>
 #include <thread>
 
 #include "mesh/deadline.hpp"
@@ -155,7 +154,7 @@ struct Scratch {
 class Smoother {
  public:
   Smoother(Dcel& dcel, int threads) : dcel_(dcel), threads_(resolve_threads(threads)) {
-    const std::uint32_t cap = cap_ = dcel.node_capacity();
+    const std::uint32_t cap = dcel.node_capacity();
     pos_.resize(cap);
     for (std::uint32_t i = 0; i < cap; ++i) pos_[i] = dcel.point(NodeId{i});
     first_due_.assign(cap, 0);
@@ -166,7 +165,7 @@ class Smoother {
   }
 
   void run(int iterations) {
-    const std::uint32_t cap = cap_;
+    const std::uint32_t cap = std::uint32_t(pos_.size());
     // Workers only if some colour is big enough to be shared (see kMinParallel).
     std::size_t largest = 0;
     for (std::size_t c = 0; c + 1 < colour_begin_.size(); ++c)
@@ -216,7 +215,7 @@ class Smoother {
   /// first and last on the pool's threads: the ring sizes, their starts (a prefix sum), then
   /// the rings themselves and the nodes' first qualities; the same arrays for any thread count.
   void build_rings() {
-    const std::uint32_t cap = cap_;
+    const std::uint32_t cap = std::uint32_t(pos_.size());
     link_start_.assign(cap, 0);
     run_setup(cap, [&](std::uint32_t n, Scratch&) {
       link_start_[n] = interior_ring(dcel_, NodeId{n}, nullptr);
@@ -261,7 +260,7 @@ class Smoother {
   /// writes only its own, so they can be smoothed in any order, or at once, with one result.
   /// Reads the rings of build_rings.
   void colour_nodes() {
-    const std::uint32_t cap = cap_;
+    const std::uint32_t cap = std::uint32_t(pos_.size());
     std::vector<std::uint8_t> colour(cap, kNoColour);
     std::vector<std::uint32_t> count(kMaxColour + 1, 0);
     std::vector<std::uint8_t> taken;
@@ -573,7 +572,6 @@ class Smoother {
   }
 
   Dcel& dcel_;
-  std::uint32_t cap_ = 0;                   // node capacity of the dcel
   std::vector<Point2> pos_;                 // coordinates of every node, by node id
   std::vector<std::uint32_t> link_start_;   // node n's ring in links_, or kNotInterior
   std::unique_ptr<std::uint32_t[]> links_;  // rings in node id order: quad count, then the ids
