@@ -5,7 +5,8 @@
 //    diagonal neighbours, CCW), rotate P about V onto the bisector of the link angle at V; T_a is
 //    the mean of these rotated positions;
 //  * target T_l: the mean of the edge neighbours (plain Laplacian).
-//  * an ascent step on the incident quads' score, by central differences.
+//  * an ascent step on the incident quads' score, along its exact gradient, where the node has
+//    a quad below kAscentBelow.
 // Each is tried at twice the step, then the full step, then backtracking (1/2, 1/4, 1/8), in that
 // order; the first is accepted if every incident quad stays strictly convex (exact orientation
 // of all corners) and either their summed score rises while their worst scaled Jacobian stays at
@@ -120,6 +121,13 @@ constexpr std::array<double, 5> kSteps{2.0, 1.0, 0.5, 0.25, 0.125};
 /// (docs/algorithms-fill.md, "Smoothing").
 constexpr double kDueBelow = 0.999;
 
+/// The ascent step is tried only for nodes with a quad below this scaled Jacobian (and all
+/// quads valid): above it the angle and Laplacian targets leave at most 0.05 per quad to gain,
+/// and at 1e6 quads on norway the ascent there (its own four evaluations and the visits its
+/// small moves made due) was 9% of smoothing's quality evaluations for mean SJ 0.0000–0.0006 at
+/// 1e4–1e5 (docs/algorithms-fill.md, "Smoothing").
+constexpr double kAscentBelow = 0.95;
+
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at
 /// kGood and 7.4 at 0: raising a bad quad counts up to 7 times more than a good one).
 inline double quad_score(double s) {
@@ -150,6 +158,88 @@ struct Scratch {
   std::vector<double> inv_edge;  // their inverse lengths
   std::vector<Point2> unit;      // unit link edges
 };
+
+/// Exact sign of the corner cross product det = left - right (Shewchuk's stage-A filter on
+/// these very products, else CGAL's exact orientation of (prev, corner, next)).
+bool left_turn(double left, double right, const Point2& prev, const Point2& corner,
+               const Point2& next) {
+  constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
+  const double det = left - right, sum = std::abs(left) + std::abs(right);
+  if (sum < 1e300 && sum > 1e-280 && std::abs(det) >= kBound * sum) return det > 0;
+  return detail::exact_orientation_cgal(prev, corner, next) > 0;
+}
+
+/// From a ring's coordinates in s.link (2 per quad), fills s.edge, s.inv_edge and s.fixed (what
+/// local_quality, angle_target and score_gradient read, contiguous); false if a far corner is
+/// not a strict left turn.
+bool prepare_ring(Scratch& s) {
+  const std::size_t nl = s.link.size(), quads = nl / 2;
+  // The link polygon's edges and inverse lengths: the far corners' edges (A-B, B-C) are
+  // these, and angle_target's unit edges too (one square root and division each per visit).
+  s.edge.resize(nl);
+  s.inv_edge.resize(nl);
+  for (std::size_t k = 0; k < nl; ++k) {
+    const Point2 &v = s.link[k], &w = s.link[k + 1 == nl ? 0 : k + 1];
+    const double ex = w.x - v.x, ey = w.y - v.y;
+    s.edge[k] = {ex, ey};
+    s.inv_edge[k] = 1.0 / std::sqrt(ex * ex + ey * ey);
+  }
+  s.fixed.clear();
+  for (std::size_t j = 0; j < quads; ++j) {
+    const Point2 &a = s.link[2 * j], &b = s.link[2 * j + 1],
+                 &c = s.link[2 * j + 2 == nl ? 0 : 2 * j + 2];
+    const Point2 ab = s.edge[2 * j], bc = s.edge[2 * j + 1];
+    // The cross product of C − B and A − B (negation is exact: the same values as from the
+    // points).
+    const double left = bc.x * -ab.y, right = bc.y * -ab.x;
+    if (!left_turn(left, right, a, b, c)) return false;  // also: A != B and B != C
+    const double inv_ab = s.inv_edge[2 * j], inv_bc = s.inv_edge[2 * j + 1];
+    s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc, ab, {-bc.x, -bc.y}});
+  }
+  return true;
+}
+
+/// Gradient of the summed quad score at p, every quad valid there (prepare_ring(s) done):
+/// per quad, quad_score's slope at its scaled Jacobian times the gradient of its smallest
+/// corner term (none if that is the far corner B, which does not move with p). The corner terms
+/// are local_quality's, to the bit, so the smallest is the same corner.
+Point2 score_gradient(const Point2& p, const Scratch& s) {
+  const std::size_t nw = s.fixed.size();
+  const Point2* link = s.link.data();
+  double gx = 0.0, gy = 0.0;
+  for (std::size_t j = 0; j < nw; ++j) {
+    const Point2& a = link[2 * j];
+    const Point2& c = link[j + 1 == nw ? 0 : 2 * j + 2];
+    const FixedPart& fx = s.fixed[j];
+    // u = A − P, v = C − P; |u|⁻¹ and |v|⁻¹ have gradients u·ru³ and v·rv³.
+    const double ux = a.x - p.x, uy = a.y - p.y, vx = c.x - p.x, vy = c.y - p.y;
+    const double ru = 1.0 / std::sqrt(ux * ux + uy * uy);
+    const double rv = 1.0 / std::sqrt(vx * vx + vy * vy);
+    const double cross_p = ux * vy - uy * vx;              // u × v
+    const double cross_a = fx.ab.x * -uy - fx.ab.y * -ux;  // (B − A) × (P − A)
+    const double cross_c = -vx * fx.cb.y - -vy * fx.cb.x;  // (P − C) × (B − C)
+    const double sj_p = cross_p * ru * rv, sj_a = cross_a * fx.inv_ab * ru;
+    const double sj_c = cross_c * rv * fx.inv_bc;
+    const double sj = std::min(std::min(sj_p, sj_a), std::min(fx.sj_b, sj_c));
+    const double slope = sj < kGood ? 1.0 + 8.0 * (kGood - sj) : 1.0;  // of quad_score
+    double dx = 0.0, dy = 0.0;
+    if (sj == sj_p) {  // ∇(u × v) = (uy − vy, vx − ux)
+      dx = ru * rv * ((uy - vy) + cross_p * (ux * ru * ru + vx * rv * rv));
+      dy = ru * rv * ((vx - ux) + cross_p * (uy * ru * ru + vy * rv * rv));
+    } else if (sj == sj_a) {  // ∇((B − A) × (P − A)) = (−ab.y, ab.x)
+      const double ru3 = ru * ru * ru;
+      dx = fx.inv_ab * (-fx.ab.y * ru + cross_a * ux * ru3);
+      dy = fx.inv_ab * (fx.ab.x * ru + cross_a * uy * ru3);
+    } else if (sj == sj_c) {  // ∇((P − C) × (B − C)) = (cb.y, −cb.x)
+      const double rv3 = rv * rv * rv;
+      dx = fx.inv_bc * (fx.cb.y * rv + cross_c * vx * rv3);
+      dy = fx.inv_bc * (-fx.cb.x * rv + cross_c * vy * rv3);
+    }
+    gx += slope * dx;
+    gy += slope * dy;
+  }
+  return {gx, gy};
+}
 
 class Smoother {
  public:
@@ -349,46 +439,12 @@ class Smoother {
     return {ring + 1, ring[0]};
   }
 
-  /// Exact sign of the corner cross product det = left - right (Shewchuk's stage-A filter on
-  /// these very products, else CGAL's exact orientation of (prev, corner, next)).
-  static bool left_turn(double left, double right, const Point2& prev, const Point2& corner,
-                        const Point2& next) {
-    constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
-    const double det = left - right, sum = std::abs(left) + std::abs(right);
-    if (sum < 1e300 && sum > 1e-280 && std::abs(det) >= kBound * sum) return det > 0;
-    return detail::exact_orientation_cgal(prev, corner, next) > 0;
-  }
-
-  /// Gathers the ring's coordinates into s.link and fills s.fixed for the wedges ws (what
-  /// local_quality and angle_target read, contiguous); false if a far corner is not a strict left
-  /// turn (then no position of the node makes its quads valid).
+  /// Gathers the ring's coordinates into s.link and prepares the rest (prepare_ring); false if
+  /// a far corner is not a strict left turn (then no position of the node makes its quads valid).
   bool prepare(const Fan& ws, Scratch& s) const {
-    const std::size_t nl = 2 * ws.size();
-    s.link.resize(nl);
-    for (std::size_t k = 0; k < nl; ++k) s.link[k] = pos_[ws.link[k]];
-    // The link polygon's edges and inverse lengths: the far corners' edges (A-B, B-C) are
-    // these, and angle_target's unit edges too (one square root and division each per visit).
-    s.edge.resize(nl);
-    s.inv_edge.resize(nl);
-    for (std::size_t k = 0; k < nl; ++k) {
-      const Point2 &v = s.link[k], &w = s.link[k + 1 == nl ? 0 : k + 1];
-      const double ex = w.x - v.x, ey = w.y - v.y;
-      s.edge[k] = {ex, ey};
-      s.inv_edge[k] = 1.0 / std::sqrt(ex * ex + ey * ey);
-    }
-    s.fixed.clear();
-    for (std::size_t j = 0; j < ws.size(); ++j) {
-      const Point2 &a = s.link[2 * j], &b = s.link[2 * j + 1],
-                   &c = s.link[2 * j + 2 == nl ? 0 : 2 * j + 2];
-      const Point2 ab = s.edge[2 * j], bc = s.edge[2 * j + 1];
-      // The cross product of C − B and A − B (negation is exact: the same values as from the
-      // points).
-      const double left = bc.x * -ab.y, right = bc.y * -ab.x;
-      if (!left_turn(left, right, a, b, c)) return false;  // also: A != B and B != C
-      const double inv_ab = s.inv_edge[2 * j], inv_bc = s.inv_edge[2 * j + 1];
-      s.fixed.push_back({(left - right) * inv_ab * inv_bc, inv_ab, inv_bc, ab, {-bc.x, -bc.y}});
-    }
-    return true;
+    s.link.resize(2 * ws.size());
+    for (std::size_t k = 0; k < s.link.size(); ++k) s.link[k] = pos_[ws.link[k]];
+    return prepare_ring(s);
   }
 
   /// Quality of the quads around a node placed at p (prepare(ws, s) done). Each quad must be
@@ -505,12 +561,9 @@ class Smoother {
     return now.score - old.score <= settled && now.min_sj - old.min_sj <= settled;
   }
 
-  /// Objective of the ascent step: the score (invalid: far below any valid one).
-  static double objective(const LocalQuality& q) { return q.valid ? q.score : -1e9; }
-
-  /// Ascent direction of the objective by central differences, scaled to the local edge length.
-  /// (Forward differences from the known score at p save two of the four evaluations, 5% of
-  /// smoothing's, but the changed steps cost norway 0.013 of p01 at 1e4 quads, below Gmsh's.)
+  /// A step of 0.2 mean edge lengths up the score's gradient (p itself where it vanishes). The
+  /// exact gradient replaced central differences (four evaluations, 12% of smoothing's at 1e6
+  /// quads on norway) with the same accepted moves to within 0.1% (docs/algorithms-fill.md).
   Point2 ascent_target(const Point2& p, const Fan& ws, const Scratch& s) const {
     double len = 0.0;
     for (std::size_t j = 0; j < ws.size(); ++j) {
@@ -518,13 +571,10 @@ class Smoother {
       len += std::sqrt(dx * dx + dy * dy);
     }
     len /= double(ws.size());
-    const double h = 1e-4 * len;
-    auto f = [&](double dx, double dy) {
-      return objective(local_quality({p.x + dx, p.y + dy}, ws, s));
-    };
-    const double gx = f(h, 0) - f(-h, 0), gy = f(0, h) - f(0, -h), g = std::hypot(gx, gy);
-    if (!(g > 0.0)) return p;
-    return {p.x + 0.2 * len * gx / g, p.y + 0.2 * len * gy / g};
+    const Point2 grad = score_gradient(p, s);
+    const double g = std::hypot(grad.x, grad.y);
+    if (!(g > 0.0) || !std::isfinite(g)) return p;
+    return {p.x + 0.2 * len * grad.x / g, p.y + 0.2 * len * grad.y / g};
   }
 
   /// Outcome of a visit: moved (its neighbours are due again), moved by a settled gain (they are
@@ -543,7 +593,8 @@ class Smoother {
   }
 
   /// Tries the candidates for one node and says whether it moved. Candidates: the angle-based
-  /// and Laplacian targets, then an ascent step, each with backtracking (1, 1/2, 1/4, 1/8).
+  /// and Laplacian targets, then (all quads valid, one below kAscentBelow) an ascent step, each
+  /// with over-relaxation and backtracking (kSteps).
   /// Visits node n: reads the positions of the nodes of its quads, writes only pos_[n].
   Visit smooth_node(std::uint32_t n, Scratch& s) {
     const Fan ws = fan(n);
@@ -566,7 +617,8 @@ class Smoother {
       }
       return false;
     };
-    if (!try_towards(angle_target(p, s)) && !try_towards(laplacian_target(ws)))
+    if (!try_towards(angle_target(p, s)) && !try_towards(laplacian_target(ws)) && old.valid &&
+        old.min_sj < kAscentBelow)
       try_towards(ascent_target(p, ws, s));
     return outcome;
   }
@@ -607,6 +659,17 @@ bool all_rectangles(const Dcel& dcel) {
   }
   return true;
 }
+
+namespace detail {
+
+Point2 smoothing_score_gradient(const Point2& p, const std::vector<Point2>& link) {
+  Scratch s;
+  s.link = link;
+  if (link.size() < 6 || link.size() % 2 != 0 || !prepare_ring(s)) return {NAN, NAN};
+  return score_gradient(p, s);
+}
+
+}  // namespace detail
 
 void smooth(Dcel& dcel, int iterations, int threads) {
   if (iterations <= 0 || all_rectangles(dcel)) return;

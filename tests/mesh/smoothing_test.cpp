@@ -222,6 +222,64 @@ TEST(Smoothing, SweepsSettleBeforeTheCap) {
   EXPECT_GE(quality(settled).first, quality(few).first);
 }
 
+/// The ascent step's score (sum of s − 4 (0.8 − s)² below 0.8, else s, over the quads around p),
+/// from the quads' scaled Jacobians computed by fill_plan's scaled_jacobian.
+double ring_score(const Point2& p, const std::vector<Point2>& link) {
+  double score = 0.0;
+  const std::size_t quads = link.size() / 2;
+  for (std::size_t j = 0; j < quads; ++j) {
+    const double s =
+        scaled_jacobian(p, link[2 * j], link[2 * j + 1], link[(2 * j + 2) % link.size()]);
+    score += s < 0.8 ? s - 4.0 * (0.8 - s) * (0.8 - s) : s;
+  }
+  return score;
+}
+
+TEST(Smoothing, AscentGradientMatchesCentralDifferencesOfTheScore) {
+  // Link rings of 4, 4, 5 and 3 quads around a node off their centre, with quads from poor
+  // (below 0.8: quad_score's steeper slope) to good, and smallest corners at P, A and C; central
+  // differences with h = 1e-7 agree with the exact gradient to ~1e-7 away from ties.
+  const std::vector<std::vector<Point2>> rings = {
+      {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}},
+      {{1.2, 0.1},
+       {0.9, 1.3},
+       {-0.2, 0.8},
+       {-1.1, 1.0},
+       {-0.9, -0.1},
+       {-1.2, -0.8},
+       {0.1, -1.1},
+       {1.3, -0.9}},
+      {{1, 0},
+       {1.2, 0.9},
+       {0.31, 0.95},
+       {-0.4, 1.4},
+       {-0.81, 0.59},
+       {-1.4, -0.2},
+       {-0.81, -0.59},
+       {-0.3, -1.4},
+       {0.31, -0.95},
+       {1.2, -0.8}},
+      {{1.0, 0.0}, {0.6, 1.4}, {-0.9, 0.9}, {-0.8, -0.7}, {0.7, -1.3}, {1.5, -0.6}},
+  };
+  const std::vector<Point2> nodes = {{0.13, -0.07}, {0.21, 0.11}, {-0.05, 0.02}, {0.1, 0.05}};
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const std::vector<Point2>& link = rings[r];
+    const Point2 p = nodes[r];
+    const Point2 g = detail::smoothing_score_gradient(p, link);
+    const double h = 1e-7;
+    const double gx =
+        (ring_score({p.x + h, p.y}, link) - ring_score({p.x - h, p.y}, link)) / (2 * h);
+    const double gy =
+        (ring_score({p.x, p.y + h}, link) - ring_score({p.x, p.y - h}, link)) / (2 * h);
+    SCOPED_TRACE(r);
+    EXPECT_GT(std::hypot(gx, gy), 1e-3);  // a real slope, not a flat spot
+    EXPECT_NEAR(g.x, gx, 1e-5);
+    EXPECT_NEAR(g.y, gy, 1e-5);
+  }
+  // Not a ring of three or more quads: NaN.
+  EXPECT_TRUE(std::isnan(detail::smoothing_score_gradient({0, 0}, {{1, 0}, {0, 1}}).x));
+}
+
 TEST(Smoothing, ZeroIterationsIsNoOp) {
   const auto ring = square_ring(4);
   Dcel d = filled(ring);
