@@ -403,6 +403,7 @@ class Smoother {
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t n = work[i];
         if (i + kLookAhead < end) prefetch_ring(work[i + kLookAhead]);
+        if (i + kHeaderAhead < end) prefetch_header(work[i + kHeaderAhead]);
         if (smooth_node(n, scratch_[slot]) != Visit::kMoved) continue;
         any = true;
         mark_due(n);
@@ -419,7 +420,15 @@ class Smoother {
   }
 
   /// Visits ahead whose ring coordinates are fetched into the cache while this one runs.
-  static constexpr std::size_t kLookAhead = 2;
+  /// (Reading a ring needs its start in links_, itself a cache miss at 1e6 quads, so the start
+  /// is asked for further ahead; at 1e6 on norway, one thread: smoothing −5 to −10% against
+  /// rings two ahead alone, two threads −3%; rings five and starts twelve ahead: no better.)
+  static constexpr std::size_t kLookAhead = 3;
+  /// Visits ahead whose ring start (quad count and first ids) is fetched.
+  static constexpr std::size_t kHeaderAhead = 8;
+
+  /// Asks for the start of node n's ring in links_.
+  void prefetch_header(std::uint32_t n) const { __builtin_prefetch(links_.get() + link_start_[n]); }
 
   /// Asks for node n's position and its ring's coordinates (the due nodes of a colour are far
   /// apart: gathering a ring waited on memory for most of prepare's time at 1e6 quads).
