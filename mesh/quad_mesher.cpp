@@ -170,10 +170,17 @@ void check_size(const geometry::Polygon& polygon, const MeshOptions& options) {
   }
 }
 
-/// Faces planned at once by each pass of fill_all_faces: enough to share among threads, few
-/// enough that the second pass's grids (about the size of their quads) add little to the peak
-/// memory, and a deadline is checked between batches.
+/// Faces planned at once by the second pass of fill_all_faces: enough to share among threads,
+/// few enough that its grids (about the size of their quads) add little to the peak memory, and
+/// a deadline is checked between batches.
 constexpr std::uint32_t kFillBatch = 256;
+
+/// Faces planned at once by the first pass (whose plans are small: the grids are only counted),
+/// in claims of kFillChunk faces: the pass waits for its slowest claim at the end of every batch,
+/// and a template search can take a hundred times a small face's plan. At 1e6 quads on norway,
+/// two threads (46 240 faces): the pass took 0.327 s against 0.390 s with batches of 256 faces
+/// in claims of 64 (least of six alternating runs; the same plans).
+constexpr std::uint32_t kFillPlanBatch = 2048, kFillChunk = 8;
 
 /// Fills every face left by the splitters with quads, in two passes (plan_face_fill reads the
 /// dcel only, so both run on `threads` threads):
@@ -205,13 +212,13 @@ void fill_all_faces(Dcel& dcel, int threads) {
       }
     };
     if (pool)
-      pool->run(count, grids ? 4 : 64, plan);
+      pool->run(count, grids ? 4 : kFillChunk, plan);
     else
       plan(0, count, 0);
   };
-  for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {
+  for (std::uint32_t begin = 0; begin < faces; begin += kFillPlanBatch) {
     check_deadline("fill_faces");  // --time-limit: a huge face's plan alone can take seconds
-    plan_range(begin, std::min(kFillBatch, faces - begin), false);
+    plan_range(begin, std::min(kFillPlanBatch, faces - begin), false);
   }
   FillGrowth total;
   for (const FaceFill& fill : fills) {
