@@ -325,21 +325,41 @@ void Dcel::traverse_face(FaceId f, const std::function<void(HalfedgeId)>& fn) co
   } while (h != start);
 }
 
+// face_halfedges, face_nodes and face_size walk the cycle themselves: traverse_face's
+// std::function call per half-edge was most of their cost, and they run for every face of
+// every stage.
 std::vector<HalfedgeId> Dcel::face_halfedges(FaceId f) const {
   std::vector<HalfedgeId> out;
-  traverse_face(f, [&](HalfedgeId h) { out.push_back(h); });
+  out.reserve(16);
+  const HalfedgeId start = faces_[f.idx()].halfedge;
+  HalfedgeId h = start;
+  do {
+    out.push_back(h);
+    h = next(h);
+  } while (h != start);
   return out;
 }
 
 std::vector<NodeId> Dcel::face_nodes(FaceId f) const {
   std::vector<NodeId> out;
-  traverse_face(f, [&](HalfedgeId h) { out.push_back(origin(h)); });
+  out.reserve(16);
+  const HalfedgeId start = faces_[f.idx()].halfedge;
+  HalfedgeId h = start;
+  do {
+    out.push_back(origin(h));
+    h = next(h);
+  } while (h != start);
   return out;
 }
 
 std::uint32_t Dcel::face_size(FaceId f) const {
   std::uint32_t n = 0;
-  traverse_face(f, [&](HalfedgeId) { ++n; });
+  const HalfedgeId start = faces_[f.idx()].halfedge;
+  HalfedgeId h = start;
+  do {
+    ++n;
+    h = next(h);
+  } while (h != start);
   return n;
 }
 

@@ -152,6 +152,41 @@ FillGrowth fill_growth(const FaceFill& fill) {
   return {nodes, 2 * (nodes + quads - 1), quads - 1};
 }
 
+namespace {
+
+/// choose_plan for face f's ring, its errors raised at f (as a refusal where the coordinates'
+/// precision is the cause).
+FillPlan general_plan(FaceId f, const std::vector<Point2>& ring) {
+  try {
+    return choose_plan(ring);
+  } catch (const std::logic_error& e) {
+    refuse_if_beyond_precision(f, ring);
+    fail(f, ring, e.what());
+  }
+}
+
+/// The structured grid of a ring with these corners, or, where the grid fails its exact check
+/// at the coordinates' precision, the general plan.
+FaceFill grid_fill(FaceId f, const std::vector<Point2>& ring,
+                   const std::array<std::size_t, 4>& corners) {
+  FaceFill fill;
+  const std::size_t nr = ring.size();
+  fill.n = (corners[1] + nr - corners[0]) % nr;
+  fill.m = (corners[2] + nr - corners[1]) % nr;
+  // The structured grid goes in row by row: the general peeler's bookkeeping is not needed.
+  FillPlan grid = structured_plan(ring, corners);
+  if (robust(grid)) {
+    fill.kind = FaceFill::Kind::kStructured;
+    fill.plan = std::move(grid);
+    return fill;
+  }
+  fill.plan = general_plan(f, ring);
+  fill.kind = FaceFill::Kind::kPlan;
+  return fill;
+}
+
+}  // namespace
+
 FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
                         const Attribute<HalfedgeId, std::uint32_t>& line, bool defer_grid) {
   FaceFill fill;
@@ -159,29 +194,24 @@ FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
   check_fillable(f, ring, flat_by_construction(dcel, f, line));
   if (is_strictly_convex_quad(ring)) return fill;
   if (const auto corners = structured_corners(ring)) {
+    if (!defer_grid) return grid_fill(f, ring, *corners);
     const std::size_t nr = ring.size();
     fill.n = ((*corners)[1] + nr - (*corners)[0]) % nr;
     fill.m = ((*corners)[2] + nr - (*corners)[1]) % nr;
-    if (defer_grid) {
-      fill.kind = FaceFill::Kind::kDeferred;
-      return fill;
-    }
-    // The structured grid goes in row by row: the general peeler's bookkeeping is not needed.
-    FillPlan grid = structured_plan(ring, *corners);
-    if (robust(grid)) {
-      fill.kind = FaceFill::Kind::kStructured;
-      fill.plan = std::move(grid);
-      return fill;
-    }
+    fill.kind = FaceFill::Kind::kDeferred;
+    return fill;
   }
-  try {
-    fill.plan = choose_plan(ring);
-  } catch (const std::logic_error& e) {
-    refuse_if_beyond_precision(f, ring);
-    fail(f, ring, e.what());
-  }
+  fill.plan = general_plan(f, ring);
   fill.kind = FaceFill::Kind::kPlan;
   return fill;
+}
+
+FaceFill plan_deferred_grid(FaceId f, const std::vector<Point2>& ring) {
+  const auto corners = structured_corners(ring);
+  if (!corners)
+    throw std::logic_error("plan_deferred_grid: face " + std::to_string(f.idx()) +
+                           " is not a structured patch");
+  return grid_fill(f, ring, *corners);
 }
 
 void apply_face_fill(Dcel& dcel, FaceId f, const FaceFill& fill) {

@@ -44,18 +44,33 @@ class LoopPool {
 
   /// f on all of [0, n), in chunks of `chunk`, on the caller and whichever workers are free.
   void run(std::size_t n, std::size_t chunk, const Body& f) {
+    start(n, chunk, f);
+    finish();
+  }
+
+  /// Starts f on [0, n) on the workers and returns at once, so that the caller can do other
+  /// work meanwhile; finish() must follow (before the next start or run, and while f lives).
+  void start(std::size_t n, std::size_t chunk, const Body& f) {
+    pending_ = {};
     if (n == 0) return;
-    Job job;
     {
       const std::lock_guard lock(mutex_);
       job_ = {&f, n, chunk, job_.generation + 1};
-      job = job_;
+      pending_ = job_;
       done_.store(0, std::memory_order_relaxed);
-      ticket_.store(job.generation << 32, std::memory_order_release);
+      ticket_.store(pending_.generation << 32, std::memory_order_release);
     }
     wake_.notify_all();
+  }
+
+  /// Takes the started job's unclaimed chunks on the caller, then waits until every chunk is
+  /// done. Does nothing when no job is pending.
+  void finish() {
+    const Job job = pending_;
+    pending_ = {};
+    if (job.n == 0) return;
     take_chunks(job, 0);
-    for (std::size_t d; (d = done_.load(std::memory_order_acquire)) != n;) done_.wait(d);
+    for (std::size_t d; (d = done_.load(std::memory_order_acquire)) != job.n;) done_.wait(d);
   }
 
  private:
@@ -102,6 +117,7 @@ class LoopPool {
   std::condition_variable wake_;
   bool stop_ = false;
   Job job_;                               // the latest run
+  Job pending_;                           // the started job finish() has yet to wait for
   std::atomic<std::uint64_t> ticket_{0};  // (generation << 32) | next unclaimed index
   std::atomic<std::size_t> done_{0};      // iterations of the current job finished
 };

@@ -285,6 +285,39 @@ TEST(FaceFill, GrowthCountsTheRecordsAdded) {
   }
 }
 
+TEST(FaceFill, DeferredGridFromTheRingIsThePlanOfTheFace) {
+  // fill_all_faces defers the structured patches' grids and makes them later from the rings
+  // alone (plan_deferred_grid): the same plan as planning the face at once, point for point.
+  const std::vector<std::vector<Point2>> rings = {
+      rectangle(3.0, 2.0, 6, 4),
+      subdivided({{0, 0}, {4, 0.5}, {3.6, 3}, {-0.3, 2.4}}, {7, 5, 7, 5}),
+      subdivided({{0, 0}, {2, 0}, {2.5, 1}, {0.5, 1.5}}, {1, 3, 1, 3}),
+  };
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    SCOPED_TRACE(r);
+    Dcel d = Dcel::from_rings({rings[r]});
+    const auto line = d.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+    const FaceFill deferred = plan_face_fill(d, FaceId{0}, line, true);
+    ASSERT_EQ(deferred.kind, FaceFill::Kind::kDeferred);
+    const FaceFill direct = plan_face_fill(d, FaceId{0}, line, false);
+    const FaceFill later = plan_deferred_grid(FaceId{0}, face_points(d, FaceId{0}));
+    EXPECT_EQ(later.kind, FaceFill::Kind::kStructured);
+    EXPECT_EQ(later.kind, direct.kind);
+    EXPECT_EQ(later.n, deferred.n);
+    EXPECT_EQ(later.m, deferred.m);
+    EXPECT_EQ(later.plan.points, direct.plan.points);
+    EXPECT_EQ(later.plan.quads, direct.plan.quads);
+    EXPECT_EQ(later.plan.num_boundary, direct.plan.num_boundary);
+  }
+  // A ring that is not a structured patch is refused, naming the face.
+  try {
+    (void)plan_deferred_grid(FaceId{7}, regular(10));
+    FAIL() << "no error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("face 7"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FaceFill, LargeStructuredGridIsFast) {
   const auto ring = rectangle(1.0, 1.0, 300, 200);
   Dcel d = Dcel::from_rings({ring});
