@@ -33,7 +33,8 @@ FillGrowth fill_growth(const FaceFill& fill);
 /// fill_face's plan for face f, computed without changing the dcel: several threads may plan
 /// faces of one dcel at once. line = the dcel's kLineAttribute half-edge attribute (fetched
 /// once, on the calling thread, since fetching may create it). With defer_grid, a structured
-/// patch gets kind kDeferred and its n, m only (the grid is made by a later call without it).
+/// patch gets kind kDeferred and its n, m only (its grid is made later, by plan_deferred_grid
+/// from the face's ring, or by a call without defer_grid).
 /// Throws as fill_face does.
 FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
                         const Attribute<HalfedgeId, std::uint32_t>& line, bool defer_grid = false);

@@ -123,9 +123,9 @@ constexpr double kDueBelow = 0.999;
 
 /// The ascent step is tried only for nodes with a quad below this scaled Jacobian (and all
 /// quads valid): above it the angle and Laplacian targets leave at most 0.05 per quad to gain,
-/// and at 1e6 quads on norway the ascent there (its own four evaluations and the visits its
-/// small moves made due) was 9% of smoothing's quality evaluations for mean SJ 0.0000–0.0006 at
-/// 1e4–1e5 (docs/algorithms-fill.md, "Smoothing").
+/// and at 1e6 quads on norway the ascent there (its step evaluations and the visits its small
+/// moves made due) was 9% of smoothing's quality evaluations, with the exact gradient, for mean
+/// SJ 0.0000–0.0006 at 1e4–1e5 (docs/algorithms-fill.md, "The ascent step").
 constexpr double kAscentBelow = 0.95;
 
 /// Score of a quad of scaled Jacobian s: s, less 4 (kGood - s)^2 below kGood (its slope 1 at

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
+#include <thread>
 #include <vector>
 
 namespace quadra::mesh {
@@ -38,24 +40,36 @@ TEST(LoopPool, RunVisitsEveryIndexOnce) {
   }
 }
 
-TEST(LoopPool, StartReturnsAndFinishCompletesTheJob) {
+TEST(LoopPool, StartReturnsAndFinishWaitsForTheWorkersChunk) {
+  // One chunk, taken by the worker: start() returns while the worker runs it (the caller sees
+  // it begin), and finish() returns only after the worker's chunk is done, as the fill needs
+  // (the caller inserts a batch between the two; the workers' results are read after finish).
   LoopPool pool(2);
-  for (int round = 0; round < 50; ++round) {
-    Counting c(300, pool.size());
-    const LoopPool::Body body = c.body();
-    pool.start(300, 4, body);
-    // The caller's own work while the worker takes chunks (the fill inserts a batch here).
-    long sum = 0;
-    for (int i = 0; i < 10000; ++i) sum += i;
-    EXPECT_EQ(sum, 49995000);
+  for (int round = 0; round < 20; ++round) {
+    std::atomic<bool> begun{false}, release{false}, done{false};
+    const LoopPool::Body body = [&](std::size_t, std::size_t, std::size_t slot) {
+      ASSERT_NE(slot, 0u);  // the caller must not have taken it: it only waits below
+      begun = true;
+      while (!release) std::this_thread::yield();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      done = true;
+    };
+    pool.start(1, 1, body);
+    while (!begun) std::this_thread::yield();  // start() returned and the worker is running
+    EXPECT_FALSE(done);
+    release = true;
     pool.finish();
-    EXPECT_TRUE(c.each_once()) << round;
-    EXPECT_EQ(c.by_slot[0].load() + c.by_slot[1].load(), 300);
+    EXPECT_TRUE(done) << round;
   }
-  pool.finish();  // nothing pending: no effect
-  Counting c(10, pool.size());
-  pool.run(10, 1, c.body());  // the pool still runs jobs after start/finish
+  Counting c(300, pool.size());
+  const LoopPool::Body body = c.body();
+  pool.start(300, 4, body);
+  pool.finish();
   EXPECT_TRUE(c.each_once());
+  pool.finish();  // nothing pending: no effect
+  Counting again(10, pool.size());
+  pool.run(10, 1, again.body());  // the pool still runs jobs after start/finish
+  EXPECT_TRUE(again.each_once());
 }
 
 TEST(LoopPool, EmptyStartIsFinishedAtOnce) {

@@ -236,9 +236,9 @@ double ring_score(const Point2& p, const std::vector<Point2>& link) {
 }
 
 TEST(Smoothing, AscentGradientMatchesCentralDifferencesOfTheScore) {
-  // Link rings of 4, 4, 5 and 3 quads around a node off their centre, with quads from poor
-  // (below 0.8: quad_score's steeper slope) to good, and smallest corners at P, A and C; central
-  // differences with h = 1e-7 agree with the exact gradient to ~1e-7 away from ties.
+  // Link rings of 4, 4, 5, 3 and 4 quads around a node off their centre, with quads from poor
+  // (below 0.8: quad_score's steeper slope) to good, and smallest corners at P, A, B and C;
+  // central differences with h = 1e-7 agree with the exact gradient to ~1e-9 away from ties.
   const std::vector<std::vector<Point2>> rings = {
       {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}},
       {{1.2, 0.1},
@@ -260,8 +260,11 @@ TEST(Smoothing, AscentGradientMatchesCentralDifferencesOfTheScore) {
        {0.31, -0.95},
        {1.2, -0.8}},
       {{1.0, 0.0}, {0.6, 1.4}, {-0.9, 0.9}, {-0.8, -0.7}, {0.7, -1.3}, {1.5, -0.6}},
+      // quad 0's smallest corner is its far corner B_0 = (3, 3) (23°): that quad adds nothing
+      {{1, 0}, {3, 3}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}},
   };
-  const std::vector<Point2> nodes = {{0.13, -0.07}, {0.21, 0.11}, {-0.05, 0.02}, {0.1, 0.05}};
+  const std::vector<Point2> nodes = {
+      {0.13, -0.07}, {0.21, 0.11}, {-0.05, 0.02}, {0.1, 0.05}, {0.1, 0.05}};
   for (std::size_t r = 0; r < rings.size(); ++r) {
     const std::vector<Point2>& link = rings[r];
     const Point2 p = nodes[r];
