@@ -316,50 +316,23 @@ HalfedgeId Dcel::find_halfedge(NodeId a, NodeId b) const {
 
 // ---- traversal --------------------------------------------------------------------------
 
-void Dcel::traverse_face(FaceId f, const std::function<void(HalfedgeId)>& fn) const {
-  const HalfedgeId start = faces_[f.idx()].halfedge;
-  HalfedgeId h = start;
-  do {
-    fn(h);
-    h = next(h);
-  } while (h != start);
-}
-
-// face_halfedges, face_nodes and face_size walk the cycle themselves: traverse_face's
-// std::function call per half-edge was most of their cost, and they run for every face of
-// every stage.
 std::vector<HalfedgeId> Dcel::face_halfedges(FaceId f) const {
   std::vector<HalfedgeId> out;
   out.reserve(16);
-  const HalfedgeId start = faces_[f.idx()].halfedge;
-  HalfedgeId h = start;
-  do {
-    out.push_back(h);
-    h = next(h);
-  } while (h != start);
+  traverse_face(f, [&](HalfedgeId h) { out.push_back(h); });
   return out;
 }
 
 std::vector<NodeId> Dcel::face_nodes(FaceId f) const {
   std::vector<NodeId> out;
   out.reserve(16);
-  const HalfedgeId start = faces_[f.idx()].halfedge;
-  HalfedgeId h = start;
-  do {
-    out.push_back(origin(h));
-    h = next(h);
-  } while (h != start);
+  traverse_face(f, [&](HalfedgeId h) { out.push_back(origin(h)); });
   return out;
 }
 
 std::uint32_t Dcel::face_size(FaceId f) const {
   std::uint32_t n = 0;
-  const HalfedgeId start = faces_[f.idx()].halfedge;
-  HalfedgeId h = start;
-  do {
-    ++n;
-    h = next(h);
-  } while (h != start);
+  traverse_face(f, [&](HalfedgeId) { ++n; });
   return n;
 }
 

@@ -145,7 +145,17 @@ class Dcel {
 
   // ---- traversal -------------------------------------------------------------------------
   /// Traverse-face: calls fn(h) for each half-edge of f's outer cycle, in order; O(size f).
-  void traverse_face(FaceId f, const std::function<void(HalfedgeId)>& fn) const;
+  /// A template, not a std::function: the call per half-edge was most of the cost of the walks
+  /// every stage makes (face_points, face_size, face_halfedges).
+  template <class F>
+  void traverse_face(FaceId f, F&& fn) const {
+    const HalfedgeId start = faces_[f.idx()].halfedge;
+    HalfedgeId h = start;
+    do {
+      fn(h);
+      h = next(h);
+    } while (h != start);
+  }
   /// The half-edges of f's outer cycle, in order, starting at face(f).halfedge; O(size f).
   [[nodiscard]] std::vector<HalfedgeId> face_halfedges(FaceId f) const;
   /// The nodes of f's outer cycle in counter-clockwise order; O(size f).

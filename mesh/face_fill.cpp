@@ -165,14 +165,20 @@ FillPlan general_plan(FaceId f, const std::vector<Point2>& ring) {
   }
 }
 
-/// The structured grid of a ring with these corners, or, where the grid fails its exact check
-/// at the coordinates' precision, the general plan.
-FaceFill grid_fill(FaceId f, const std::vector<Point2>& ring,
-                   const std::array<std::size_t, 4>& corners) {
+/// A fill with n and m set to the sub-edges of the first and second side from these corners.
+FaceFill grid_sides(const std::vector<Point2>& ring, const std::array<std::size_t, 4>& corners) {
   FaceFill fill;
   const std::size_t nr = ring.size();
   fill.n = (corners[1] + nr - corners[0]) % nr;
   fill.m = (corners[2] + nr - corners[1]) % nr;
+  return fill;
+}
+
+/// The structured grid of a ring with these corners, or, where the grid fails its exact check
+/// at the coordinates' precision, the general plan.
+FaceFill grid_fill(FaceId f, const std::vector<Point2>& ring,
+                   const std::array<std::size_t, 4>& corners) {
+  FaceFill fill = grid_sides(ring, corners);
   // The structured grid goes in row by row: the general peeler's bookkeeping is not needed.
   FillPlan grid = structured_plan(ring, corners);
   if (robust(grid)) {
@@ -195,9 +201,7 @@ FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
   if (is_strictly_convex_quad(ring)) return fill;
   if (const auto corners = structured_corners(ring)) {
     if (!defer_grid) return grid_fill(f, ring, *corners);
-    const std::size_t nr = ring.size();
-    fill.n = ((*corners)[1] + nr - (*corners)[0]) % nr;
-    fill.m = ((*corners)[2] + nr - (*corners)[1]) % nr;
+    fill = grid_sides(ring, *corners);
     fill.kind = FaceFill::Kind::kDeferred;
     return fill;
   }

@@ -41,7 +41,7 @@ FaceFill plan_face_fill(const Dcel& dcel, FaceId f,
 
 /// The plan of a face that plan_face_fill deferred (its checks passed then), from its ring
 /// (face_points) alone: the n × m grid, or where that fails its exact check, a general plan.
-/// Reads no dcel, so it may run while other faces are being filled. Throws as fill_face does.
+/// The first pass's checks of the face are not repeated. Throws as fill_face does.
 FaceFill plan_deferred_grid(FaceId f, const std::vector<Point2>& ring);
 
 /// Inserts a plan made by plan_face_fill for f (no other change to f since). Adds interior nodes

@@ -267,16 +267,9 @@ double plan_score(const FillPlan& plan) {
 }
 
 std::vector<Point2> face_points(const Dcel& dcel, FaceId f) {
-  // The cycle walked here, not through face_halfedges (a std::function call per half-edge and a
-  // second vector): this runs for every face in the split and twice in the fill.
   std::vector<Point2> pts;
   pts.reserve(16);
-  const HalfedgeId start = dcel.face(f).halfedge;
-  HalfedgeId h = start;
-  do {
-    pts.push_back(dcel.point(dcel.origin(h)));
-    h = dcel.next(h);
-  } while (h != start);
+  dcel.traverse_face(f, [&](HalfedgeId h) { pts.push_back(dcel.point(dcel.origin(h))); });
   return pts;
 }
 

@@ -2,7 +2,6 @@
 #include "mesh/quad_mesher.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -188,9 +187,8 @@ constexpr std::uint32_t kFillPlanBatch = 2048, kFillChunk = 8;
 ///  1. every face is planned except the structured patches' grids (nearly all the quads), which
 ///     are only counted; the dcel then grows once, to the exact size (doubling arrays would
 ///     hold up to twice the records, and a copy of the old ones while growing: peak memory);
-///  2. batch by batch, the grids are planned from the faces' rings, then every plan is inserted
-///     in face order; a batch's grids are made on the workers while this thread inserts the
-///     batch before (plan_deferred_grid reads only the ring read before the insertion began).
+///  2. batch by batch, the grids are planned from the faces' rings (plan_deferred_grid), then
+///     every plan is inserted in face order.
 /// A plan adds interior nodes only, so the others stay valid, and the mesh is the one
 /// face-by-face filling gives, for any thread count. An error is raised at its face, in order.
 void fill_all_faces(Dcel& dcel, int threads) {
@@ -228,61 +226,30 @@ void fill_all_faces(Dcel& dcel, int threads) {
     total.nodes += g.nodes, total.halfedges += g.halfedges, total.faces += g.faces;
   }
   dcel.reserve_more(total.nodes, total.halfedges, total.faces);
-  // Pass 2, pipelined: the rings of batch b + 1's deferred faces are read, then the workers make
-  // their grids (plan_deferred_grid reads no dcel) while this thread inserts batch b.
-  const std::uint32_t batches = (faces + kFillBatch - 1) / kFillBatch;
-  std::array<std::vector<std::vector<Point2>>, 2> rings;  // of batches b and b + 1
-  std::array<LoopPool::Body, 2> grid_bodies;
-  auto prepare_grids = [&](std::uint32_t b) -> const LoopPool::Body& {
-    const std::uint32_t begin = b * kFillBatch, count = std::min(kFillBatch, faces - begin);
-    std::vector<std::vector<Point2>>* ring = &rings[b % 2];
-    ring->assign(count, {});
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const FaceId f{begin + i};
-      if (!dcel.is_removed(f) && !errors[f.idx()] &&
-          fills[f.idx()].kind == FaceFill::Kind::kDeferred)
-        (*ring)[i] = face_points(dcel, f);
-    }
-    grid_bodies[b % 2] = [&fills, &errors, ring, begin](std::size_t lo, std::size_t hi,
-                                                        std::size_t) {
-      for (std::size_t i = lo; i < hi; ++i) {
-        if ((*ring)[i].empty()) continue;
-        const FaceId f{begin + std::uint32_t(i)};
+  for (std::uint32_t begin = 0; begin < faces; begin += kFillBatch) {
+    check_deadline("fill_faces");
+    const std::uint32_t count = std::min(kFillBatch, faces - begin);
+    // The deferred grids, from the rings alone (the first pass checked these faces already).
+    const LoopPool::Body grids = [&](std::size_t lo, std::size_t hi, std::size_t) {
+      for (std::size_t k = begin + lo; k < begin + hi; ++k) {
+        const FaceId f{std::uint32_t(k)};
+        if (dcel.is_removed(f) || errors[k] || fills[k].kind != FaceFill::Kind::kDeferred) continue;
         try {
-          fills[f.idx()] = plan_deferred_grid(f, (*ring)[i]);
+          fills[k] = plan_deferred_grid(f, face_points(dcel, f));
         } catch (...) {
-          errors[f.idx()] = std::current_exception();
+          errors[k] = std::current_exception();
         }
       }
     };
-    return grid_bodies[b % 2];
-  };
-  auto batch_size = [&](std::uint32_t b) { return std::min(kFillBatch, faces - b * kFillBatch); };
-  if (batches > 0) {
-    const LoopPool::Body& first = prepare_grids(0);
     if (pool)
-      pool->run(batch_size(0), 4, first);
+      pool->run(count, 4, grids);
     else
-      first(0, batch_size(0), 0);
-  }
-  for (std::uint32_t b = 0; b < batches; ++b) {
-    check_deadline("fill_faces");
-    const bool ahead = b + 1 < batches;
-    // Started on the workers, the next batch's grids are always waited for (also when an
-    // insertion throws): they read the rings and write fills and errors of this frame.
-    struct Finish {
-      LoopPool* pool;
-      ~Finish() {
-        if (pool) pool->finish();
-      }
-    } finish{ahead && pool ? &*pool : nullptr};
-    if (finish.pool) finish.pool->start(batch_size(b + 1), 4, prepare_grids(b + 1));
-    for (std::uint32_t k = b * kFillBatch; k < b * kFillBatch + batch_size(b); ++k) {
+      grids(0, count, 0);
+    for (std::uint32_t k = begin; k < begin + count; ++k) {
       if (errors[k]) std::rethrow_exception(errors[k]);
       if (!dcel.is_removed(FaceId(k))) apply_face_fill(dcel, FaceId(k), fills[k]);
       fills[k] = FaceFill{};  // its plan's memory goes back as the dcel fills
     }
-    if (ahead && !finish.pool) prepare_grids(b + 1)(0, batch_size(b + 1), 0);
   }
 }
 

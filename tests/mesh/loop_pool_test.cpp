@@ -42,8 +42,8 @@ TEST(LoopPool, RunVisitsEveryIndexOnce) {
 
 TEST(LoopPool, StartReturnsAndFinishWaitsForTheWorkersChunk) {
   // One chunk, taken by the worker: start() returns while the worker runs it (the caller sees
-  // it begin), and finish() returns only after the worker's chunk is done, as the fill needs
-  // (the caller inserts a batch between the two; the workers' results are read after finish).
+  // it begin), and finish() returns only after the worker's chunk is done (run() is the two in
+  // a row: a caller reads the workers' results right after it).
   LoopPool pool(2);
   for (int round = 0; round < 20; ++round) {
     std::atomic<bool> begun{false}, release{false}, done{false};
