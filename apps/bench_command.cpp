@@ -21,6 +21,7 @@
 #include "apps/gmsh_mesher.hpp"
 #include "apps/heap_counter.hpp"
 #include "apps/isolated_call.hpp"
+#include "apps/size_fit.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/number_parse.hpp"
 #include "geometry/polygon_io.hpp"
@@ -56,7 +57,11 @@ struct BenchArgs {
   std::string output;
   double time_limit = 0.0;  ///< > 0: each run in a child process, stopped after this many seconds
   int threads = 0;          ///< the direct mesher's smoothing threads (0: all cores)
+  int gmsh_fit_runs = 4;    ///< with --quads: most Gmsh runs fitting its h to the target count
 };
+
+/// How close a fitted Gmsh count must come to the target (relatively) to stop fitting.
+constexpr double kGmshFitTolerance = 0.05;
 
 /// A run's figures for the table: plain numbers, so that a run in a child process (--time-limit)
 /// sends them back through a pipe as they are.
@@ -73,10 +78,11 @@ struct Figures {
 struct Row {
   std::string method, polygon;
   double target = 0.0;        ///< target quad count (--quads) or NaN (--sizes)
-  double size = 0.0;          ///< element size a
+  double size = 0.0;          ///< element size a; Gmsh's rows: the h it was given
   Figures f;                  ///< quality of the last run; seconds: the median of the repeats
   std::string status = "ok";  ///< ok, or "timeout …" / "error: …" / "crashed: …"
-  double direct_ratio = std::nan("");  ///< this method's seconds / direct's seconds
+  double direct_ratio = std::nan("");       ///< this method's seconds / direct's seconds
+  double direct_throughput = std::nan("");  ///< direct's quads per second / this method's
 };
 
 /// Parses "x,y,..." into positive finite numbers, naming the option in errors.
@@ -148,7 +154,15 @@ mesh::MixedMesh as_mixed(mesh::QuadMesh&& q) {
   return m;
 }
 
-/// Runs one method once: the mesh in memory (reading and writing files excluded).
+/// Gmsh's size h for the element size a when it is not fitted to a count: blossom at h = a;
+/// the all-quad subdivision splits every element into 4 (quads) or 3 (triangles), so its coarse
+/// size is h = 2a (the rule of the anchor CSV on the square).
+double gmsh_default_size(const std::string& method, double a) {
+  return method == "gmsh-blossom" ? a : 2.0 * a;
+}
+
+/// Runs one method once: the mesh in memory (reading and writing files excluded). a: the
+/// element size, for Gmsh its h as given.
 mesh::MixedMesh run_method(const std::string& method, const geometry::Polygon& polygon, double a,
                            const BenchArgs& args) {
   const bool matching = args.matching;
@@ -164,10 +178,8 @@ mesh::MixedMesh run_method(const std::string& method, const geometry::Polygon& p
     return mesh::tri_merge_mesh(polygon, t,
                                 matching ? mesh::MergeMethod::matching : mesh::MergeMethod::greedy);
   if (method == "cgal-triangles") return mesh::triangulate_polygon(polygon, t);
-  // Gmsh: blossom at h = a; the all-quad subdivision splits every element into 4 (quads) or 3
-  // (triangles), so its coarse size is h = 2a (the rule of the anchor CSV on the square).
   if (method == "gmsh-blossom") return gmsh_mesh(polygon, a, GmshSetting::blossom);
-  return gmsh_mesh(polygon, 2.0 * a, GmshSetting::allquad);
+  return gmsh_mesh(polygon, a, GmshSetting::allquad);
 }
 
 /// The table's figures of a mesh.
@@ -188,8 +200,8 @@ Figures figures_of(const mesh::MixedMesh& m) {
   return f;
 }
 
-/// One run of a method: its seconds and peak heap, and, when last is set, the quality figures
-/// and (if mesh_file is not empty) the mesh written there.
+/// One run of a method: its seconds, peak heap and element counts, and, when last is set, the
+/// quality figures and (if mesh_file is not empty) the mesh written there.
 Figures run_once(const std::string& method, const geometry::Polygon& polygon, double a,
                  const BenchArgs& args, bool last, const fs::path& mesh_file) {
   const std::ptrdiff_t before = heap_live_bytes();
@@ -200,6 +212,8 @@ Figures run_once(const std::string& method, const geometry::Polygon& polygon, do
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double peak_mb = double(heap_peak_bytes() - before) / 1048576.0;
   Figures f = last ? figures_of(m) : Figures{};
+  f.quads = m.quads.size();
+  f.triangles = m.triangles.size();
   f.seconds = seconds;
   f.peak_heap_mb = peak_mb;
   if (last && !mesh_file.empty()) mesh::write_msh(mesh_file, m);
@@ -260,6 +274,28 @@ std::string num(double x, int digits) {
   return s.str();
 }
 
+/// Gmsh's h for a row: with a target count (--quads) and --gmsh-fit-runs > 0, fitted so that
+/// its quad count comes within kGmshFitTolerance of the target (each fitting run is a full,
+/// untimed run under the same guard as the timed ones; the closest one wins), else
+/// gmsh_default_size. Says on stderr what was fitted.
+double gmsh_size(const std::string& method, const std::string& name,
+                 const geometry::Polygon& polygon, double a, double target, const BenchArgs& args) {
+  const double h0 = gmsh_default_size(method, a);
+  if (std::isnan(target) || args.gmsh_fit_runs <= 0) return h0;
+  const SizeFit fit = fit_size_to_count(h0, target, args.gmsh_fit_runs, kGmshFitTolerance,
+                                        [&](double h) -> std::optional<std::uint64_t> {
+                                          const auto [f, status] =
+                                              run_guarded(method, polygon, h, args, false, {});
+                                          if (status != "ok") return std::nullopt;
+                                          return f.quads;
+                                        });
+  if (fit.count > 0)
+    std::cerr << "quadra bench: " << method << " on " << name << ": h = " << fit.size << " gives "
+              << fit.count << " quads for " << num(target, 0) << " (" << fit.runs
+              << (fit.runs == 1 ? " run" : " runs") << (fit.within ? "" : ", the closest") << ")\n";
+  return fit.size;
+}
+
 /// The columns of a row, in header order (the figures empty when the run failed).
 std::vector<std::string> cells(const Row& r, bool csv) {
   const Figures& f = r.f;
@@ -280,10 +316,11 @@ std::vector<std::string> cells(const Row& r, bool csv) {
                                               num(f.irregular_fraction, d),
                                               num(f.seconds, csv ? 6 : 3),
                                               num(f.peak_heap_mb, csv ? 4 : 1),
-                                              num(r.direct_ratio, 2)};
+                                              num(r.direct_ratio, 2),
+                                              num(r.direct_throughput, 2)};
     out.insert(out.end(), figures.begin(), figures.end());
   } else {
-    out.resize(out.size() + 14);
+    out.resize(out.size() + 15);
   }
   // A CSV cell holds no comma or quote: the reason is written with semicolons and apostrophes.
   std::string status = r.status;
@@ -294,11 +331,26 @@ std::vector<std::string> cells(const Row& r, bool csv) {
   return out;
 }
 
-const std::vector<std::string> kHeader = {
-    "method",  "polygon",      "target_quads",   "size",      "elements",
-    "quads",   "triangles",    "invalid",        "sj_min",    "sj_p01",
-    "sj_mean", "eta_mean",     "angle_min",      "angle_max", "irregular_fraction",
-    "seconds", "peak_heap_mb", "direct_speedup", "status"};
+const std::vector<std::string> kHeader = {"method",
+                                          "polygon",
+                                          "target_quads",
+                                          "size",
+                                          "elements",
+                                          "quads",
+                                          "triangles",
+                                          "invalid",
+                                          "sj_min",
+                                          "sj_p01",
+                                          "sj_mean",
+                                          "eta_mean",
+                                          "angle_min",
+                                          "angle_max",
+                                          "irregular_fraction",
+                                          "seconds",
+                                          "peak_heap_mb",
+                                          "direct_speedup",
+                                          "direct_throughput",
+                                          "status"};
 
 void print(std::ostream& out, const std::vector<Row>& rows, bool csv) {
   if (csv) {
@@ -364,7 +416,11 @@ int run_bench(const BenchArgs& args) {
       for (const std::string& method : methods) {
         if (tty)
           std::cerr << "\rquadra bench: " << name << " " << method << "...        " << std::flush;
-        Row row{method, name, by_quads ? target : std::nan(""), a, {}, "ok", std::nan("")};
+        const double target_or_nan = by_quads ? target : std::nan("");
+        const double size = method.starts_with("gmsh")
+                                ? gmsh_size(method, name, polygon, a, target_or_nan, args)
+                                : a;
+        Row row{method, name, target_or_nan, size, {}, "ok", std::nan(""), std::nan("")};
         fs::path mesh_file;
         if (!args.write_meshes.empty()) {
           std::ostringstream file;
@@ -375,7 +431,7 @@ int run_bench(const BenchArgs& args) {
         double peak_mb = 0.0;
         for (int k = 0; k < args.repeat && row.status == "ok"; ++k) {
           const bool last = k + 1 == args.repeat;
-          auto [f, status] = run_guarded(method, polygon, a, args, last, mesh_file);
+          auto [f, status] = run_guarded(method, polygon, size, args, last, mesh_file);
           row.status = status;
           seconds.push_back(f.seconds);
           peak_mb = std::max(peak_mb, f.peak_heap_mb);
@@ -387,8 +443,11 @@ int run_bench(const BenchArgs& args) {
       }
       for (std::size_t i = first; i < rows.size(); ++i)
         for (std::size_t j = first; j < rows.size(); ++j)
-          if (rows[j].method == "direct" && rows[i].status == "ok" && rows[j].status == "ok")
+          if (rows[j].method == "direct" && rows[i].status == "ok" && rows[j].status == "ok") {
             rows[i].direct_ratio = rows[i].f.seconds / rows[j].f.seconds;
+            rows[i].direct_throughput = (double(rows[j].f.quads) / rows[j].f.seconds) /
+                                        (double(rows[i].f.quads) / rows[i].f.seconds);
+          }
     }
   }
   if (tty) std::cerr << "\r" << std::string(60, ' ') << "\r";
@@ -439,6 +498,11 @@ void add_bench_command(CLI::App& app, Action& action) {
                   "timeout; a crash costs its row only). Default 0: in this process, no limit");
   cmd->add_option("--threads", args->threads,
                   "Smoothing threads of the direct mesher (default 0: all cores; Gmsh runs on 1)");
+  cmd->add_option("--gmsh-fit-runs", args->gmsh_fit_runs,
+                  "With --quads: Gmsh's h is fitted to the target count (within 5%) in at most "
+                  "this many untimed runs before the timed ones (default 4; 0: h = a for "
+                  "blossom, 2a for all-quad)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("-o,--output", args->output, "Write the table here (default: stdout)");
   cmd->callback([args, quads, sizes, &action] {
     if (quads->count() == 0 && sizes->count() == 0)

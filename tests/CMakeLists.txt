@@ -47,6 +47,8 @@ if(TARGET apps_tests)
   target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR})
   # The sweep's Pareto front (tests/apps/sweep_pareto_test.cpp) lives in the plot code (cairo).
   target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/plot_sweep.cpp)
+  # quadra bench's fit of Gmsh's size to the target count (tests/apps/size_fit_test.cpp).
+  target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/size_fit.cpp)
   target_link_libraries(apps_tests PRIVATE PkgConfig::CAIRO)
 endif()
 

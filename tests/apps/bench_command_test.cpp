@@ -101,11 +101,43 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
     if (method == "direct") {
       EXPECT_EQ(row.at("triangles"), "0");
       EXPECT_EQ(row.at("direct_speedup"), "1.00");
+      EXPECT_EQ(row.at("direct_throughput"), "1.00");
+    }
+    // Throughput ratio: direct's quads per second over this method's, from the row's own cells.
+    if (row.at("quads") != "0") {
+      const double qd = std::stod(rows[0].at("quads")), sd = std::stod(rows[0].at("seconds"));
+      const double q = std::stod(row.at("quads")), s = std::stod(row.at("seconds"));
+      EXPECT_NEAR(std::stod(row.at("direct_throughput")), (qd / sd) / (q / s),
+                  0.01 + 1e-3 * (qd / sd) / (q / s));
     }
     if (method == "tri-merge") {
       EXPECT_GT(std::stoul(row.at("triangles")), 0u);
     }
   }
+}
+
+TEST(BenchCommand, GmshSizeIsFittedToTheTargetQuadCount) {
+  // With --quads, Gmsh's h is fitted until its quad count is within 5% of the target; its row's
+  // size is that h (not 2a), and stderr says what was fitted. Without Gmsh: skipped.
+  const std::string base = "bench --polygons '" + kStar +
+                           "' --quads 10000 --with-gmsh --methods direct,gmsh-allquad --format csv";
+  const auto r = run_quadra(base);
+  if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos)
+    GTEST_SKIP() << "no Gmsh in this build";
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 2u);
+  const double a = std::stod(rows[0].at("size"));
+  EXPECT_EQ(rows[1].at("method"), "gmsh-allquad");
+  EXPECT_NEAR(std::stod(rows[1].at("quads")), 10000.0, 0.05 * 10000.0);
+  EXPECT_NE(r.err.find("quadra bench: gmsh-allquad on star5: h = "), std::string::npos) << r.err;
+  // The same run unfitted: h = 2a, the row's size says so.
+  const auto fixed = run_quadra(base + " --gmsh-fit-runs 0");
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  const auto frows = parse_csv(fixed.out);
+  ASSERT_EQ(frows.size(), 2u);
+  EXPECT_NEAR(std::stod(frows[1].at("size")), 2.0 * a, 1e-8);
+  EXPECT_EQ(fixed.err.find("h = "), std::string::npos) << fixed.err;
 }
 
 TEST(BenchCommand, RunsInAChildProcessOnOneThreadGiveTheSameFigures) {
@@ -121,7 +153,7 @@ TEST(BenchCommand, RunsInAChildProcessOnOneThreadGiveTheSameFigures) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(b[i].at("status"), "ok");
     for (const auto& [key, cell] : a[i]) {
-      if (key == "seconds" || key == "peak_heap_mb" || key == "direct_speedup") continue;
+      if (key == "seconds" || key == "peak_heap_mb" || key.starts_with("direct_")) continue;
       EXPECT_EQ(b[i].at(key), cell) << key;
     }
     EXPECT_GT(std::stod(b[i].at("seconds")), 0.0);
