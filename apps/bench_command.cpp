@@ -277,15 +277,19 @@ std::string num(double x, int digits) {
 /// Gmsh's h for a row: with a target count (--quads) and --gmsh-fit-runs > 0, fitted so that
 /// its quad count comes within kGmshFitTolerance of the target (each fitting run is a full,
 /// untimed run under the same guard as the timed ones; the closest one wins), else
-/// gmsh_default_size. Says on stderr what was fitted.
-double gmsh_size(const std::string& method, const std::string& name,
-                 const geometry::Polygon& polygon, double a, double target, const BenchArgs& args) {
+/// gmsh_default_size. Says on stderr what was fitted. When the first fitting run fails (a
+/// timeout, a crash), its status comes back too: the row is that, without a timed run.
+std::pair<double, std::string> gmsh_size(const std::string& method, const std::string& name,
+                                         const geometry::Polygon& polygon, double a, double target,
+                                         const BenchArgs& args) {
   const double h0 = gmsh_default_size(method, a);
-  if (std::isnan(target) || args.gmsh_fit_runs <= 0) return h0;
+  if (std::isnan(target) || args.gmsh_fit_runs <= 0) return {h0, "ok"};
+  std::string first_status;
   const SizeFit fit = fit_size_to_count(h0, target, args.gmsh_fit_runs, kGmshFitTolerance,
                                         [&](double h) -> std::optional<std::uint64_t> {
                                           const auto [f, status] =
                                               run_guarded(method, polygon, h, args, false, {});
+                                          if (first_status.empty()) first_status = status;
                                           if (status != "ok") return std::nullopt;
                                           return f.quads;
                                         });
@@ -293,7 +297,7 @@ double gmsh_size(const std::string& method, const std::string& name,
     std::cerr << "quadra bench: " << method << " on " << name << ": h = " << fit.size << " gives "
               << fit.count << " quads for " << num(target, 0) << " (" << fit.runs
               << (fit.runs == 1 ? " run" : " runs") << (fit.within ? "" : ", the closest") << ")\n";
-  return fit.size;
+  return {fit.size, fit.count > 0 ? "ok" : first_status};
 }
 
 /// The columns of a row, in header order (the figures empty when the run failed).
@@ -417,10 +421,10 @@ int run_bench(const BenchArgs& args) {
         if (tty)
           std::cerr << "\rquadra bench: " << name << " " << method << "...        " << std::flush;
         const double target_or_nan = by_quads ? target : std::nan("");
-        const double size = method.starts_with("gmsh")
-                                ? gmsh_size(method, name, polygon, a, target_or_nan, args)
-                                : a;
-        Row row{method, name, target_or_nan, size, {}, "ok", std::nan(""), std::nan("")};
+        const auto [size, status] = method.starts_with("gmsh")
+                                        ? gmsh_size(method, name, polygon, a, target_or_nan, args)
+                                        : std::pair<double, std::string>{a, "ok"};
+        Row row{method, name, target_or_nan, size, {}, status, std::nan(""), std::nan("")};
         fs::path mesh_file;
         if (!args.write_meshes.empty()) {
           std::ostringstream file;
@@ -437,7 +441,7 @@ int run_bench(const BenchArgs& args) {
           peak_mb = std::max(peak_mb, f.peak_heap_mb);
           if (last) row.f = f;
         }
-        row.f.seconds = median(seconds);
+        row.f.seconds = seconds.empty() ? 0.0 : median(seconds);
         row.f.peak_heap_mb = peak_mb;
         rows.push_back(std::move(row));
       }

@@ -140,6 +140,22 @@ TEST(BenchCommand, GmshSizeIsFittedToTheTargetQuadCount) {
   EXPECT_EQ(fixed.err.find("h = "), std::string::npos) << fixed.err;
 }
 
+TEST(BenchCommand, AGmshTimeoutWhileFittingIsTheRowsStatus) {
+  // The first fitting run stopped at the time limit: the row says timeout, without timed runs
+  // (or further fitting) after it, and the exit status is 0. Without Gmsh: skipped.
+  const auto r = run_quadra("bench --polygons '" + kStar +
+                            "' --quads 200000 --with-gmsh --methods gmsh-allquad --time-limit 0.05 "
+                            "--format csv");
+  if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos)
+    GTEST_SKIP() << "no Gmsh in this build";
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("status"), "timeout: stopped after 0.05 s (--time-limit)");
+  EXPECT_EQ(rows[0].at("quads"), "");
+  EXPECT_EQ(r.err.find("h = "), std::string::npos) << r.err;
+}
+
 TEST(BenchCommand, RunsInAChildProcessOnOneThreadGiveTheSameFigures) {
   const std::string base =
       "bench --polygons '" + kStar + "' --sizes 0.08 --methods direct,tri-merge --format csv";
