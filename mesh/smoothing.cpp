@@ -37,7 +37,8 @@
 // its first invalid corner or first quad below the old minimum (the acceptance test needs both to
 // fail), which is again the same decision as computing everything. The angle target needs no
 // trigonometry and the scaled Jacobians use inverse edge lengths, each edge P-A inverted once per
-// candidate.
+// candidate. Candidates are evaluated two at a time in SSE2 lanes (local_quality_pair), each lane
+// doing local_quality's operations in its order: the same decisions, a fifth less time.
 #include "mesh/smoothing.hpp"
 
 #include <algorithm>
@@ -47,7 +48,12 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <thread>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "mesh/deadline.hpp"
 #include "mesh/fill_plan.hpp"
@@ -169,6 +175,29 @@ bool left_turn(double left, double right, const Point2& prev, const Point2& corn
   return detail::exact_orientation_cgal(prev, corner, next) > 0;
 }
 
+#if defined(__SSE2__)
+/// left_turn's filter in two lanes (SSE2: the same IEEE operations, so the same decisions):
+/// `sure` where the filter decides, `turn` where it finds a strict left turn.
+struct TurnMasks {
+  __m128d sure, turn;
+};
+inline TurnMasks filtered_turns(__m128d left, __m128d right) {
+  constexpr double kEps = 0x1p-53, kBound = (3.0 + 16.0 * kEps) * kEps;
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+  const __m128d det = _mm_sub_pd(left, right);
+  const __m128d sum = _mm_add_pd(_mm_and_pd(left, abs_mask), _mm_and_pd(right, abs_mask));
+  const __m128d in_range =
+      _mm_and_pd(_mm_cmplt_pd(sum, _mm_set1_pd(1e300)), _mm_cmpgt_pd(sum, _mm_set1_pd(1e-280)));
+  const __m128d sure = _mm_and_pd(
+      in_range, _mm_cmpge_pd(_mm_and_pd(det, abs_mask), _mm_mul_pd(_mm_set1_pd(kBound), sum)));
+  return {sure, _mm_cmpgt_pd(det, _mm_setzero_pd())};
+}
+
+/// std::min(a, b) in two lanes, to the bit (minpd returns its second operand unless the first
+/// is smaller, as std::min(a, b) returns a unless b is smaller).
+inline __m128d min2(__m128d a, __m128d b) { return _mm_min_pd(b, a); }
+#endif
+
 /// From a ring's coordinates in s.link (2 per quad), fills s.edge, s.inv_edge and s.fixed (what
 /// local_quality, angle_target and score_gradient read, contiguous); false if a far corner is
 /// not a strict left turn.
@@ -239,6 +268,137 @@ Point2 score_gradient(const Point2& p, const Scratch& s) {
     gy += slope * dy;
   }
   return {gx, gy};
+}
+
+/// Quality of the quads around a node placed at p (prepare_ring(s) done). Each quad must be
+/// strictly convex by exact orientation of its corners; its scaled Jacobian is computed
+/// from the corner cross products and inverse edge lengths (each edge P-A once). With
+/// reject_below set, stops (returning an invalid result) at the first non-convex quad or the
+/// first quad whose scaled Jacobian is below that bound: such a candidate fails the
+/// acceptance test either way. One pass over the quads, so a rejected candidate skips the
+/// corner tests of the quads after the first bad one.
+LocalQuality local_quality(const Point2& p, const Scratch& s, double reject_below = -INFINITY) {
+  LocalQuality q;
+  constexpr LocalQuality kInvalid{false, -2.0, 0.0};
+  const std::size_t nw = s.fixed.size();
+  const Point2* link = s.link.data();
+  // d = A − P for the quad's first edge neighbour A; C_j is A_{j+1}, so each is computed once
+  // (P − A is −d exactly: negation is exact).
+  const double d0x = link[0].x - p.x, d0y = link[0].y - p.y;
+  const double r0 = 1.0 / std::sqrt(d0x * d0x + d0y * d0y);
+  double ra = r0, pax = d0x, pay = d0y;
+  for (std::size_t j = 0; j < nw; ++j) {
+    const Point2 &a = link[2 * j], &b = link[2 * j + 1];
+    const Point2& c = link[j + 1 == nw ? 0 : 2 * j + 2];
+    const FixedPart& fx = s.fixed[j];
+    const double pcx = j + 1 == nw ? d0x : c.x - p.x, pcy = j + 1 == nw ? d0y : c.y - p.y;
+    // corner P: next A, prev C
+    const double pl = pax * pcy, pr = pay * pcx;
+    if (!left_turn(pl, pr, c, p, a)) return kInvalid;
+    // corner A: next B, prev P
+    const double al = fx.ab.x * -pay, ar = fx.ab.y * -pax;
+    if (!left_turn(al, ar, p, a, b)) return kInvalid;
+    // corner C: next P, prev B
+    const double cl = -pcx * fx.cb.y, cr = -pcy * fx.cb.x;
+    if (!left_turn(cl, cr, b, c, p)) return kInvalid;
+    const double rc = j + 1 == nw ? r0 : 1.0 / std::sqrt(pcx * pcx + pcy * pcy);
+    const double sj_p = (pl - pr) * ra * rc;
+    const double sj_a = (al - ar) * fx.inv_ab * ra;
+    const double sj_c = (cl - cr) * rc * fx.inv_bc;
+    const double sj = std::min(std::min(sj_p, sj_a), std::min(fx.sj_b, sj_c));
+    if (sj < reject_below) return kInvalid;
+    q.min_sj = std::min(q.min_sj, sj);
+    q.sum_sj += sj;
+    q.score += quad_score(sj);
+    ra = rc;
+    pax = pcx, pay = pcy;
+  }
+  return q;
+}
+
+/// local_quality at two positions at once (SSE2 lanes doing local_quality's operations in its
+/// order, so each result is the same to the bit); stops when both are rejected. Without SSE2,
+/// two calls.
+std::array<LocalQuality, 2> local_quality_pair(const Point2& p0, const Point2& p1, const Scratch& s,
+                                               double reject_below) {
+#if defined(__SSE2__)
+  constexpr LocalQuality kInvalid{false, -2.0, 0.0};
+  const std::size_t nw = s.fixed.size();
+  const Point2* link = s.link.data();
+  const std::array<Point2, 2> p{p0, p1};
+  const __m128d px = _mm_set_pd(p1.x, p0.x), py = _mm_set_pd(p1.y, p0.y);
+  const __m128d one = _mm_set1_pd(1.0), sign = _mm_set1_pd(-0.0);
+  auto neg = [&](__m128d v) { return _mm_xor_pd(v, sign); };  // exact, as unary minus
+  const __m128d d0x = _mm_sub_pd(_mm_set1_pd(link[0].x), px);
+  const __m128d d0y = _mm_sub_pd(_mm_set1_pd(link[0].y), py);
+  const __m128d r0 =
+      _mm_div_pd(one, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(d0x, d0x), _mm_mul_pd(d0y, d0y))));
+  __m128d ra = r0, pax = d0x, pay = d0y;
+  __m128d min_sj = one, sum_sj = _mm_setzero_pd(), score = _mm_setzero_pd();
+  const __m128d good = _mm_set1_pd(kGood), four = _mm_set1_pd(4.0);
+  const __m128d floor = _mm_set1_pd(reject_below);
+  int live = 3;
+  for (std::size_t j = 0; j < nw && live != 0; ++j) {
+    const Point2 &a = link[2 * j], &b = link[2 * j + 1];
+    const Point2& c = link[j + 1 == nw ? 0 : 2 * j + 2];
+    const FixedPart& fx = s.fixed[j];
+    const bool last = j + 1 == nw;
+    const __m128d pcx = last ? d0x : _mm_sub_pd(_mm_set1_pd(c.x), px);
+    const __m128d pcy = last ? d0y : _mm_sub_pd(_mm_set1_pd(c.y), py);
+    // Corners P (next A, prev C), A (next B, prev P) and C (next P, prev B): their filters
+    // at once, the exact test only for a lane that one of them leaves undecided.
+    const __m128d pl = _mm_mul_pd(pax, pcy), pr = _mm_mul_pd(pay, pcx);
+    const __m128d al = _mm_mul_pd(_mm_set1_pd(fx.ab.x), neg(pay));
+    const __m128d ar = _mm_mul_pd(_mm_set1_pd(fx.ab.y), neg(pax));
+    const __m128d cl = _mm_mul_pd(neg(pcx), _mm_set1_pd(fx.cb.y));
+    const __m128d cr = _mm_mul_pd(neg(pcy), _mm_set1_pd(fx.cb.x));
+    const TurnMasks tp = filtered_turns(pl, pr), ta = filtered_turns(al, ar),
+                    tc = filtered_turns(cl, cr);
+    const int sure = _mm_movemask_pd(_mm_and_pd(_mm_and_pd(tp.sure, ta.sure), tc.sure));
+    const int turns = _mm_movemask_pd(_mm_and_pd(_mm_and_pd(tp.turn, ta.turn), tc.turn));
+    int unsure = live & ~sure;
+    live &= turns | ~sure;
+    for (int k = 0; unsure != 0; ++k, unsure >>= 1) {
+      if ((unsure & 1) == 0) continue;
+      // The scalar order: each corner by its filter if it decides, else exactly.
+      auto corner = [&](const TurnMasks& t, const Point2& prev, const Point2& at,
+                        const Point2& next) {
+        const int bit = 1 << k;
+        if ((_mm_movemask_pd(t.sure) & bit) != 0) return (_mm_movemask_pd(t.turn) & bit) != 0;
+        return detail::exact_orientation_cgal(prev, at, next) > 0;
+      };
+      if (!(corner(tp, c, p[k], a) && corner(ta, p[k], a, b) && corner(tc, b, c, p[k])))
+        live &= ~(1 << k);
+    }
+    const __m128d rc =
+        last ? r0
+             : _mm_div_pd(one, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(pcx, pcx), _mm_mul_pd(pcy, pcy))));
+    const __m128d sj_p = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(pl, pr), ra), rc);
+    const __m128d sj_a = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(al, ar), _mm_set1_pd(fx.inv_ab)), ra);
+    const __m128d sj_c = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(cl, cr), rc), _mm_set1_pd(fx.inv_bc));
+    const __m128d sj = min2(min2(sj_p, sj_a), min2(_mm_set1_pd(fx.sj_b), sj_c));
+    live &= ~_mm_movemask_pd(_mm_cmplt_pd(sj, floor));
+    min_sj = min2(min_sj, sj);
+    sum_sj = _mm_add_pd(sum_sj, sj);
+    // quad_score: d = kGood − s; s − 4 d d where d > 0, else s.
+    const __m128d d = _mm_sub_pd(good, sj);
+    const __m128d penalised = _mm_sub_pd(sj, _mm_mul_pd(_mm_mul_pd(four, d), d));
+    const __m128d below = _mm_cmpgt_pd(d, _mm_setzero_pd());
+    score = _mm_add_pd(score, _mm_or_pd(_mm_and_pd(below, penalised), _mm_andnot_pd(below, sj)));
+    ra = rc;
+    pax = pcx, pay = pcy;
+  }
+  std::array<double, 2> mn, sm, sc;
+  _mm_storeu_pd(mn.data(), min_sj);
+  _mm_storeu_pd(sm.data(), sum_sj);
+  _mm_storeu_pd(sc.data(), score);
+  std::array<LocalQuality, 2> out{kInvalid, kInvalid};
+  for (int k = 0; k < 2; ++k)
+    if ((live >> k & 1) != 0) out[k] = {true, mn[k], sm[k], sc[k]};
+  return out;
+#else
+  return {local_quality(p0, s, reject_below), local_quality(p1, s, reject_below)};
+#endif
 }
 
 class Smoother {
@@ -456,53 +616,6 @@ class Smoother {
     return prepare_ring(s);
   }
 
-  /// Quality of the quads around a node placed at p (prepare(ws, s) done). Each quad must be
-  /// strictly convex by exact orientation of its corners; its scaled Jacobian is computed
-  /// from the corner cross products and inverse edge lengths (each edge P-A once). With
-  /// reject_below set, stops (returning an invalid result) at the first non-convex quad or the
-  /// first quad whose scaled Jacobian is below that bound: such a candidate fails the
-  /// acceptance test either way. One pass over the quads, so a rejected candidate skips the
-  /// corner tests of the quads after the first bad one.
-  LocalQuality local_quality(const Point2& p, const Fan& ws, const Scratch& s,
-                             double reject_below = -INFINITY) const {
-    LocalQuality q;
-    constexpr LocalQuality kInvalid{false, -2.0, 0.0};
-    const std::size_t nw = ws.size();
-    const Point2* link = s.link.data();
-    // d = A − P for the quad's first edge neighbour A; C_j is A_{j+1}, so each is computed once
-    // (P − A is −d exactly: negation is exact).
-    const double d0x = link[0].x - p.x, d0y = link[0].y - p.y;
-    const double r0 = 1.0 / std::sqrt(d0x * d0x + d0y * d0y);
-    double ra = r0, pax = d0x, pay = d0y;
-    for (std::size_t j = 0; j < nw; ++j) {
-      const Point2 &a = link[2 * j], &b = link[2 * j + 1];
-      const Point2& c = link[j + 1 == nw ? 0 : 2 * j + 2];
-      const FixedPart& fx = s.fixed[j];
-      const double pcx = j + 1 == nw ? d0x : c.x - p.x, pcy = j + 1 == nw ? d0y : c.y - p.y;
-      // corner P: next A, prev C
-      const double pl = pax * pcy, pr = pay * pcx;
-      if (!left_turn(pl, pr, c, p, a)) return kInvalid;
-      // corner A: next B, prev P
-      const double al = fx.ab.x * -pay, ar = fx.ab.y * -pax;
-      if (!left_turn(al, ar, p, a, b)) return kInvalid;
-      // corner C: next P, prev B
-      const double cl = -pcx * fx.cb.y, cr = -pcy * fx.cb.x;
-      if (!left_turn(cl, cr, b, c, p)) return kInvalid;
-      const double rc = j + 1 == nw ? r0 : 1.0 / std::sqrt(pcx * pcx + pcy * pcy);
-      const double sj_p = (pl - pr) * ra * rc;
-      const double sj_a = (al - ar) * fx.inv_ab * ra;
-      const double sj_c = (cl - cr) * rc * fx.inv_bc;
-      const double sj = std::min(std::min(sj_p, sj_a), std::min(fx.sj_b, sj_c));
-      if (sj < reject_below) return kInvalid;
-      q.min_sj = std::min(q.min_sj, sj);
-      q.sum_sj += sj;
-      q.score += quad_score(sj);
-      ra = rc;
-      pax = pcx, pay = pcy;
-    }
-    return q;
-  }
-
   /// Angle-based target: mean over the link vertices V of P rotated about V onto the bisector
   /// of the link angle at V. Without trigonometry: the rotated point is V + |P − V|·w, w the
   /// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
@@ -598,38 +711,66 @@ class Smoother {
   /// The quality of node n's quads at its current position (invalid if a far corner is not a
   /// strict left turn).
   LocalQuality initial_quality(std::uint32_t n, const Fan& ws, Scratch& s) const {
-    return prepare(ws, s) ? local_quality(pos_[n], ws, s) : LocalQuality{false};
+    return prepare(ws, s) ? local_quality(pos_[n], s) : LocalQuality{false};
   }
 
   /// Tries the candidates for one node and says whether it moved. Candidates: the angle-based
   /// and Laplacian targets, then (all quads valid, one below kAscentBelow) an ascent step, each
-  /// with over-relaxation and backtracking (kSteps).
+  /// with over-relaxation and backtracking (kSteps); the first acceptable one is taken.
   /// Visits node n: reads the positions of the nodes of its quads, writes only pos_[n].
   Visit smooth_node(std::uint32_t n, Scratch& s) {
     const Fan ws = fan(n);
     const Point2 p = pos_[n];
     if (!prepare(ws, s)) return Visit::kStayed;  // every candidate would be invalid
-    const LocalQuality old = local_quality(p, ws, s);
+    // The candidates in the order they are tried: each target's steps (kSteps), the angle
+    // target's, the Laplacian's, then the ascent's (made only when they are reached).
+    std::array<Point2, 3 * kSteps.size()> cand;
+    std::size_t count = 0;
+    auto add_target = [&](const Point2& target) {
+      for (double t : kSteps) {
+        const Point2 c = towards(p, target, t);
+        if (std::isfinite(c.x) && std::isfinite(c.y) && c != p) cand[count++] = c;
+      }
+    };
+    add_target(angle_target(p, s));
+    // They are evaluated two at a time (local_quality_pair: the same qualities as one by one,
+    // for about 1.2 times the cost of one), the node's own quality with the first candidate.
+    // That candidate is evaluated in full, not rejected at the floor: one below the floor fails
+    // `better` either way, so the decisions are those of trying them one by one.
+    LocalQuality old, first;
+    if (count > 0) {
+      const auto q = local_quality_pair(p, cand[0], s, -INFINITY);
+      old = q[0], first = q[1];
+    } else {
+      old = local_quality(p, s);
+    }
     if (all_one(old)) return Visit::kRectangles;
     const double floor = old.valid ? std::min(old.min_sj, kGood) : -INFINITY;
     Visit outcome = Visit::kStayed;
-    auto try_towards = [&](const Point2& target) {
-      for (double t : kSteps) {
-        const Point2 cand = towards(p, target, t);
-        if (!std::isfinite(cand.x) || !std::isfinite(cand.y) || cand == p) continue;
-        const LocalQuality now = local_quality(cand, ws, s, floor);
-        if (better(now, old)) {
-          pos_[n] = cand;
-          outcome = settled(now, old) ? Visit::kNudged : Visit::kMoved;
-          return true;
-        }
-      }
-      return false;
+    auto accept = [&](const Point2& c, const LocalQuality& now) {
+      if (!better(now, old)) return false;
+      pos_[n] = c;
+      outcome = settled(now, old) ? Visit::kNudged : Visit::kMoved;
+      return true;
     };
-    if (!try_towards(angle_target(p, s)) && !try_towards(laplacian_target(ws)) && old.valid &&
-        old.min_sj < kAscentBelow)
-      try_towards(ascent_target(p, ws, s));
-    return outcome;
+    if (count > 0 && accept(cand[0], first)) return outcome;
+    std::size_t k = count > 0 ? 1 : 0;
+    add_target(laplacian_target(ws));
+    bool ascent_pending = old.valid && old.min_sj < kAscentBelow;
+    for (;;) {
+      if (ascent_pending && k + 1 >= count) {  // the ascent's turn, or the partner of the last
+        add_target(ascent_target(p, ws, s));
+        ascent_pending = false;
+      }
+      if (k >= count) return outcome;
+      if (k + 1 == count) {
+        accept(cand[k], local_quality(cand[k], s, floor));
+        return outcome;
+      }
+      const auto q = local_quality_pair(cand[k], cand[k + 1], s, floor);
+      if (accept(cand[k], q[0]) || accept(cand[k + 1], q[1])) return outcome;
+      k += 2;
+    }
   }
 
   Dcel& dcel_;
@@ -676,6 +817,35 @@ Point2 smoothing_score_gradient(const Point2& p, const std::vector<Point2>& link
   s.link = link;
   if (link.size() < 6 || link.size() % 2 != 0 || !prepare_ring(s)) return {NAN, NAN};
   return score_gradient(p, s);
+}
+
+namespace {
+
+/// A scratch prepared from a test's ring (which must be valid).
+Scratch prepared(const std::vector<Point2>& link) {
+  Scratch s;
+  s.link = link;
+  if (link.size() < 6 || link.size() % 2 != 0 || !prepare_ring(s))
+    throw std::invalid_argument("smoothing test ring: not 3 or more quads with convex far corners");
+  return s;
+}
+
+SmoothingQuality as_test_quality(const LocalQuality& q) {
+  return {q.valid, q.min_sj, q.sum_sj, q.score};
+}
+
+}  // namespace
+
+SmoothingQuality smoothing_local_quality(const Point2& p, const std::vector<Point2>& link,
+                                         double reject_below) {
+  return as_test_quality(local_quality(p, prepared(link), reject_below));
+}
+
+std::array<SmoothingQuality, 2> smoothing_local_quality_pair(const Point2& p0, const Point2& p1,
+                                                             const std::vector<Point2>& link,
+                                                             double reject_below) {
+  const auto q = local_quality_pair(p0, p1, prepared(link), reject_below);
+  return {as_test_quality(q[0]), as_test_quality(q[1])};
 }
 
 }  // namespace detail

@@ -1,5 +1,6 @@
 #pragma once
 // Stage 5: validity-guarded smoothing of interior nodes (DESIGN §7).
+#include <array>
 #include <vector>
 
 #include "mesh/dcel.hpp"
@@ -21,6 +22,25 @@ namespace detail {
 /// the quad's scaled Jacobian. Every quad strictly convex at p; NaN if the ring is not 3 or more
 /// quads or a far corner B_j is not a strict left turn. For tests.
 Point2 smoothing_score_gradient(const Point2& p, const std::vector<Point2>& link);
+
+/// What smoothing knows of the quads around a node at one position: all strictly convex (and
+/// none below the rejection bound), their least and summed scaled Jacobian and summed score.
+struct SmoothingQuality {
+  bool valid = false;
+  double min_sj = 0.0, sum_sj = 0.0, score = 0.0;
+};
+
+/// Smoothing's quality of a node's quads at p (link ring as smoothing_score_gradient), invalid
+/// if one is not strictly convex or, with reject_below, below it. The ring must be valid (3 or
+/// more quads, every far corner a strict left turn). For tests.
+SmoothingQuality smoothing_local_quality(const Point2& p, const std::vector<Point2>& link,
+                                         double reject_below);
+
+/// The same at p0 and p1 at once (the two-lane evaluation the sweeps use): equal, to the bit, to
+/// two calls of smoothing_local_quality. For tests.
+std::array<SmoothingQuality, 2> smoothing_local_quality_pair(const Point2& p0, const Point2& p1,
+                                                             const std::vector<Point2>& link,
+                                                             double reject_below);
 }  // namespace detail
 
 }  // namespace quadra::mesh

@@ -283,6 +283,64 @@ TEST(Smoothing, AscentGradientMatchesCentralDifferencesOfTheScore) {
   EXPECT_TRUE(std::isnan(detail::smoothing_score_gradient({0, 0}, {{1, 0}, {0, 1}}).x));
 }
 
+/// Bitwise equality of two smoothing qualities (invalid ones: only that).
+void expect_same_quality(const detail::SmoothingQuality& a, const detail::SmoothingQuality& b) {
+  ASSERT_EQ(a.valid, b.valid);
+  if (!a.valid) return;
+  EXPECT_EQ(a.min_sj, b.min_sj);
+  EXPECT_EQ(a.sum_sj, b.sum_sj);
+  EXPECT_EQ(a.score, b.score);
+}
+
+TEST(Smoothing, PairedQualityIsTheSingleOneToTheBit) {
+  // Random rings of 3 to 8 quads (a perturbed regular polygon of edge neighbours, the diagonal
+  // ones pushed out so that every far corner is convex), positions inside, near and outside the
+  // ring, and the degenerate ones where the exact predicate decides: P on the segment between
+  // two edge neighbours (a straight corner), P on an edge neighbour. Each position in either
+  // lane, with every rejection bound the sweeps use.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int valid = 0, invalid = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int quads = 3 + trial % 6;
+    std::vector<Point2> link;
+    const double pi = std::acos(-1.0);
+    for (int j = 0; j < quads; ++j) {
+      const double t = 2 * pi * (j + 0.15 * u(rng)) / quads, t2 = 2 * pi * (j + 0.5) / quads;
+      link.push_back({std::cos(t) * (1 + 0.2 * u(rng)), std::sin(t) * (1 + 0.2 * u(rng))});
+      link.push_back({std::cos(t2) * 2.5, std::sin(t2) * 2.5});
+    }
+    std::vector<Point2> points = {{0, 0}, {0.5 * u(rng), 0.5 * u(rng)}, {3 * u(rng), 3 * u(rng)}};
+    const Point2 a0 = link[0], a1 = link[2];
+    points.push_back({0.5 * (a0.x + a1.x), 0.5 * (a0.y + a1.y)});  // straight corner at P
+    points.push_back(a0);                                          // P on A_0
+    points.push_back({0.999 * a0.x, 0.999 * a0.y});
+    for (double bound : {-double(INFINITY), 0.0, 0.5, 0.8}) {
+      for (const Point2& p : points) {
+        for (const Point2& q : points) {
+          const auto pair = detail::smoothing_local_quality_pair(p, q, link, bound);
+          SCOPED_TRACE(::testing::Message() << "trial " << trial << " p " << p.x << "," << p.y
+                                            << " q " << q.x << "," << q.y << " bound " << bound);
+          expect_same_quality(pair[0], detail::smoothing_local_quality(p, link, bound));
+          expect_same_quality(pair[1], detail::smoothing_local_quality(q, link, bound));
+          (pair[0].valid ? valid : invalid) += 1;
+        }
+      }
+    }
+  }
+  // Both outcomes well represented (the comparison is not vacuous).
+  EXPECT_GT(valid, 5000);
+  EXPECT_GT(invalid, 5000);
+  // The degenerate positions are decided exactly: a straight corner at P is not strictly convex.
+  const std::vector<Point2> square = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
+                                      {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+  EXPECT_FALSE(detail::smoothing_local_quality({0.5, 0.5}, square, -INFINITY).valid);
+  EXPECT_FALSE(
+      detail::smoothing_local_quality_pair({0, 0}, {0.5, 0.5}, square, -INFINITY)[1].valid);
+  EXPECT_TRUE(detail::smoothing_local_quality_pair({0, 0}, {0.5, 0.5}, square, -INFINITY)[0].valid);
+  EXPECT_EQ(detail::smoothing_local_quality({0, 0}, square, -INFINITY).min_sj, 1.0);
+}
+
 TEST(Smoothing, ZeroIterationsIsNoOp) {
   const auto ring = square_ring(4);
   Dcel d = filled(ring);
