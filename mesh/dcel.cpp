@@ -179,17 +179,11 @@ void Dcel::reserve_more(std::size_t extra_nodes, std::size_t extra_halfedges,
                         reserve_extra(faces_, extra_faces)};
   reserve_extra(tags_, extra_halfedges);
   if (!attributes_) return;
-  // AttributeBase has no reserve: growing an array to the needed size and back sets its
-  // capacity (a shrinking resize keeps it), at the price of writing the init value once into
-  // memory that the records added next write anyway. Only where the records had to grow too.
-  const std::size_t size[3] = {nodes_.size(), halfedges_.size(), faces_.size()};
-  const std::size_t extra[3] = {extra_nodes, extra_halfedges, extra_faces};
+  // The attributes grow with their records (to the records' capacity: it is what they reach).
+  const std::size_t capacity[3] = {nodes_.capacity(), halfedges_.capacity(), faces_.capacity()};
   for (int k = 0; k < 3; ++k) {
     if (!grew[k]) continue;
-    for (auto& [name, a] : attributes_->kinds[k]) {
-      a->resize(size[k] + extra[k]);
-      a->resize(size[k]);
-    }
+    for (auto& [name, a] : attributes_->kinds[k]) a->reserve(capacity[k]);
   }
 }
 

@@ -50,6 +50,7 @@ class AttributeBase {
  public:
   virtual ~AttributeBase() = default;
   virtual void resize(std::size_t n) = 0;                       ///< grow/shrink to n elements
+  virtual void reserve(std::size_t n) = 0;                      ///< room for n elements
   virtual void copy(std::uint32_t from, std::uint32_t to) = 0;  ///< copy element from -> to
   virtual void permute(const std::vector<std::uint32_t>& new_to_old) = 0;  ///< compaction
 };

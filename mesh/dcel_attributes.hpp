@@ -25,6 +25,7 @@ class AttributeArray final : public ClonableAttribute {
   /// n elements, all init.
   AttributeArray(std::size_t n, T init) : init_(init), data_(n, init_) {}
   void resize(std::size_t n) override { data_.resize(n, init_); }
+  void reserve(std::size_t n) override { data_.reserve(n); }
   void copy(std::uint32_t from, std::uint32_t to) override { data_[to] = data_[from]; }
   void permute(const std::vector<std::uint32_t>& new_to_old) override {
     std::vector<T> out;
