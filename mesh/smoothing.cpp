@@ -207,12 +207,29 @@ bool prepare_ring(Scratch& s) {
   // these, and angle_target's unit edges too (one square root and division each per visit).
   s.edge.resize(nl);
   s.inv_edge.resize(nl);
+#if defined(__SSE2__)
+  // Two edges at a time (nl is even): a point's (x, y) in one register, the two squared
+  // lengths ex·ex + ey·ey in the lanes of another; the same operations as the loop below.
+  static_assert(sizeof(Point2) == 2 * sizeof(double));
+  const double* xy = &s.link[0].x;
+  for (std::size_t k = 0; k < nl; k += 2) {
+    const __m128d v0 = _mm_loadu_pd(xy + 2 * k), v1 = _mm_loadu_pd(xy + 2 * k + 2);
+    const __m128d v2 = _mm_loadu_pd(xy + (k + 2 == nl ? 0 : 2 * k + 4));
+    const __m128d e0 = _mm_sub_pd(v1, v0), e1 = _mm_sub_pd(v2, v1);
+    _mm_storeu_pd(&s.edge[k].x, e0);
+    _mm_storeu_pd(&s.edge[k + 1].x, e1);
+    const __m128d q0 = _mm_mul_pd(e0, e0), q1 = _mm_mul_pd(e1, e1);
+    const __m128d len2 = _mm_add_pd(_mm_unpacklo_pd(q0, q1), _mm_unpackhi_pd(q0, q1));
+    _mm_storeu_pd(&s.inv_edge[k], _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(len2)));
+  }
+#else
   for (std::size_t k = 0; k < nl; ++k) {
     const Point2 &v = s.link[k], &w = s.link[k + 1 == nl ? 0 : k + 1];
     const double ex = w.x - v.x, ey = w.y - v.y;
     s.edge[k] = {ex, ey};
     s.inv_edge[k] = 1.0 / std::sqrt(ex * ex + ey * ey);
   }
+#endif
   s.fixed.clear();
   for (std::size_t j = 0; j < quads; ++j) {
     const Point2 &a = s.link[2 * j], &b = s.link[2 * j + 1],
@@ -399,6 +416,89 @@ std::array<LocalQuality, 2> local_quality_pair(const Point2& p0, const Point2& p
 #else
   return {local_quality(p0, s, reject_below), local_quality(p1, s, reject_below)};
 #endif
+}
+
+/// Angle-based target: mean over the link vertices V of P rotated about V onto the bisector
+/// of the link angle at V. Without trigonometry: the rotated point is V + |P − V|·w, w the
+/// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
+/// one (flipped if P lies outside that angle, as the rotation by half the angle difference
+/// would put it). Reads s.link, s.edge, s.inv_edge (prepare).
+Point2 angle_target(const Point2& p, Scratch& s) {
+  std::vector<Point2>& link = s.link;
+  std::vector<Point2>& unit = s.unit;
+  const std::size_t n = link.size();
+  unit.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    unit[i] = {s.edge[i].x * s.inv_edge[i], s.edge[i].y * s.inv_edge[i]};
+  // Square roots and divisions are most of this loop's cost: the bisector w is left
+  // unnormalised and |P − V|·w/|w| taken as sqrt(|P − V|² / |w|²)·w (one of each per vertex).
+  Point2 t{0.0, 0.0};
+#if defined(__SSE2__)
+  // Two link vertices at a time (n is even), each lane doing the loop's operations below, its
+  // branches as selections of the values they choose; the contributions are summed in order.
+  const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y), zero = _mm_setzero_pd();
+  const __m128d sign = _mm_set1_pd(-0.0);
+  auto select = [](__m128d m, __m128d a, __m128d b) {
+    return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
+  };
+  for (std::size_t i = 0; i < n; i += 2) {
+    const __m128d u0 = _mm_loadu_pd(&unit[i].x), u1 = _mm_loadu_pd(&unit[i + 1].x);
+    const __m128d um = _mm_loadu_pd(&unit[i == 0 ? n - 1 : i - 1].x);
+    const __m128d l0 = _mm_loadu_pd(&link[i].x), l1 = _mm_loadu_pd(&link[i + 1].x);
+    const __m128d epx = _mm_unpacklo_pd(u0, u1), epy = _mm_unpackhi_pd(u0, u1);
+    const __m128d emx = _mm_xor_pd(_mm_unpacklo_pd(um, u0), sign);
+    const __m128d emy = _mm_xor_pd(_mm_unpackhi_pd(um, u0), sign);
+    const __m128d vx = _mm_unpacklo_pd(l0, l1), vy = _mm_unpackhi_pd(l0, l1);
+    const __m128d ux = _mm_sub_pd(px, vx), uy = _mm_sub_pd(py, vy);
+    const __m128d cr = _mm_sub_pd(_mm_mul_pd(epx, emy), _mm_mul_pd(epy, emx));
+    const __m128d dt = _mm_add_pd(_mm_mul_pd(epx, emx), _mm_mul_pd(epy, emy));
+    const __m128d cr_pos = _mm_cmpge_pd(cr, zero), obtuse = _mm_cmplt_pd(dt, zero);
+    const __m128d bx = _mm_add_pd(epx, emx), by = _mm_add_pd(epy, emy);
+    __m128d wx = select(obtuse, _mm_sub_pd(emy, epy), select(cr_pos, bx, _mm_xor_pd(bx, sign)));
+    __m128d wy = select(obtuse, _mm_sub_pd(epx, emx), select(cr_pos, by, _mm_xor_pd(by, sign)));
+    const __m128d cu = _mm_sub_pd(_mm_mul_pd(epx, uy), _mm_mul_pd(epy, ux));
+    const __m128d ue = _mm_sub_pd(_mm_mul_pd(ux, emy), _mm_mul_pd(uy, emx));
+    const __m128d cu_pos = _mm_cmpge_pd(cu, zero), ue_pos = _mm_cmpge_pd(ue, zero);
+    const __m128d inside = select(cr_pos, _mm_and_pd(cu_pos, ue_pos), _mm_or_pd(cu_pos, ue_pos));
+    wx = select(inside, wx, _mm_xor_pd(wx, sign));
+    wy = select(inside, wy, _mm_xor_pd(wy, sign));
+    const __m128d k = _mm_sqrt_pd(_mm_div_pd(_mm_add_pd(_mm_mul_pd(ux, ux), _mm_mul_pd(uy, uy)),
+                                             _mm_add_pd(_mm_mul_pd(wx, wx), _mm_mul_pd(wy, wy))));
+    std::array<double, 2> cx, cy;
+    _mm_storeu_pd(cx.data(), _mm_add_pd(vx, _mm_mul_pd(k, wx)));
+    _mm_storeu_pd(cy.data(), _mm_add_pd(vy, _mm_mul_pd(k, wy)));
+    t.x += cx[0];
+    t.y += cy[0];
+    t.x += cx[1];
+    t.y += cy[1];
+  }
+  return {t.x / double(n), t.y / double(n)};
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& v = link[i];
+    const Point2 ep = unit[i], em_in = unit[i == 0 ? n - 1 : i - 1];
+    const Point2 em{-em_in.x, -em_in.y};  // towards the previous link vertex
+    const double ux = p.x - v.x, uy = p.y - v.y;
+    const double cr = ep.x * em.y - ep.y * em.x, dt = ep.x * em.x + ep.y * em.y;
+    Point2 w;
+    if (dt < 0.0) {
+      // Obtuse to reflex: the left normal of ep − em (well conditioned near 180°, where
+      // ep + em cancels); it is on the left of ep since ep·(ep − em) = 1 − dt > 0.
+      w = {em.y - ep.y, ep.x - em.x};
+    } else {
+      const double bx = ep.x + em.x, by = ep.y + em.y;
+      w = cr >= 0.0 ? Point2{bx, by} : Point2{-bx, -by};
+    }
+    // P inside the angle from ep counter-clockwise to em: a_plus <= alpha.
+    const double cu = ep.x * uy - ep.y * ux;  // ep x u
+    const double ue = ux * em.y - uy * em.x;  // u x em
+    const bool inside = cr >= 0.0 ? (cu >= 0.0 && ue >= 0.0) : (cu >= 0.0 || ue >= 0.0);
+    if (!inside) w = {-w.x, -w.y};
+    const double k = std::sqrt((ux * ux + uy * uy) / (w.x * w.x + w.y * w.y));
+    t.x += v.x + k * w.x;
+    t.y += v.y + k * w.y;
+  }
+  return {t.x / double(n), t.y / double(n)};
 }
 
 class Smoother {
@@ -616,48 +716,6 @@ class Smoother {
     return prepare_ring(s);
   }
 
-  /// Angle-based target: mean over the link vertices V of P rotated about V onto the bisector
-  /// of the link angle at V. Without trigonometry: the rotated point is V + |P − V|·w, w the
-  /// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
-  /// one (flipped if P lies outside that angle, as the rotation by half the angle difference
-  /// would put it). Reads s.link, s.edge, s.inv_edge (prepare).
-  Point2 angle_target(const Point2& p, Scratch& s) const {
-    std::vector<Point2>& link = s.link;
-    std::vector<Point2>& unit = s.unit;
-    const std::size_t n = link.size();
-    unit.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      unit[i] = {s.edge[i].x * s.inv_edge[i], s.edge[i].y * s.inv_edge[i]};
-    // Square roots and divisions are most of this loop's cost: the bisector w is left
-    // unnormalised and |P − V|·w/|w| taken as sqrt(|P − V|² / |w|²)·w (one of each per vertex).
-    Point2 t{0.0, 0.0};
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point2& v = link[i];
-      const Point2 ep = unit[i], em_in = unit[i == 0 ? n - 1 : i - 1];
-      const Point2 em{-em_in.x, -em_in.y};  // towards the previous link vertex
-      const double ux = p.x - v.x, uy = p.y - v.y;
-      const double cr = ep.x * em.y - ep.y * em.x, dt = ep.x * em.x + ep.y * em.y;
-      Point2 w;
-      if (dt < 0.0) {
-        // Obtuse to reflex: the left normal of ep − em (well conditioned near 180°, where
-        // ep + em cancels); it is on the left of ep since ep·(ep − em) = 1 − dt > 0.
-        w = {em.y - ep.y, ep.x - em.x};
-      } else {
-        const double bx = ep.x + em.x, by = ep.y + em.y;
-        w = cr >= 0.0 ? Point2{bx, by} : Point2{-bx, -by};
-      }
-      // P inside the angle from ep counter-clockwise to em: a_plus <= alpha.
-      const double cu = ep.x * uy - ep.y * ux;  // ep x u
-      const double ue = ux * em.y - uy * em.x;  // u x em
-      const bool inside = cr >= 0.0 ? (cu >= 0.0 && ue >= 0.0) : (cu >= 0.0 || ue >= 0.0);
-      if (!inside) w = {-w.x, -w.y};
-      const double k = std::sqrt((ux * ux + uy * uy) / (w.x * w.x + w.y * w.y));
-      t.x += v.x + k * w.x;
-      t.y += v.y + k * w.y;
-    }
-    return {t.x / double(n), t.y / double(n)};
-  }
-
   Point2 laplacian_target(const Fan& ws) const {
     Point2 t{0.0, 0.0};
     for (std::size_t j = 0; j < ws.size(); ++j) t.x += pos_[ws.a(j)].x, t.y += pos_[ws.a(j)].y;
@@ -835,6 +893,11 @@ SmoothingQuality as_test_quality(const LocalQuality& q) {
 }
 
 }  // namespace
+
+Point2 smoothing_angle_target(const Point2& p, const std::vector<Point2>& link) {
+  Scratch s = prepared(link);
+  return angle_target(p, s);
+}
 
 SmoothingQuality smoothing_local_quality(const Point2& p, const std::vector<Point2>& link,
                                          double reject_below) {

@@ -36,6 +36,11 @@ struct SmoothingQuality {
 SmoothingQuality smoothing_local_quality(const Point2& p, const std::vector<Point2>& link,
                                          double reject_below);
 
+/// Smoothing's angle-based target for a node at p with this link ring (as
+/// smoothing_score_gradient): the mean over the link vertices V of p rotated about V onto the
+/// bisector of the link polygon's angle at V. The ring must be valid. For tests.
+Point2 smoothing_angle_target(const Point2& p, const std::vector<Point2>& link);
+
 /// The same at p0 and p1 at once (the two-lane evaluation the sweeps use): equal, to the bit, to
 /// two calls of smoothing_local_quality. For tests.
 std::array<SmoothingQuality, 2> smoothing_local_quality_pair(const Point2& p0, const Point2& p1,

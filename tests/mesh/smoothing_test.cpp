@@ -341,6 +341,41 @@ TEST(Smoothing, PairedQualityIsTheSingleOneToTheBit) {
   EXPECT_EQ(detail::smoothing_local_quality({0, 0}, square, -INFINITY).min_sj, 1.0);
 }
 
+TEST(Smoothing, AngleTargetIsTheMeanOfTheRotationsOntoTheBisectors) {
+  // Against the rotation written with angles (Zhou & Shimada): P turned about each link vertex V
+  // onto the bisector of the link polygon's angle at V, |P − V| kept; the mean of these. Convex
+  // rings with P inside (inside every angle), angles at the edge neighbours near 180° and at the
+  // diagonal ones near 90°: both of the code's bisector formulas, in both of its lanes.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double pi = std::acos(-1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int quads = 3 + trial % 6;
+    std::vector<Point2> link;
+    for (int j = 0; j < 2 * quads; ++j) {
+      const double t = pi * (j + 0.2 * u(rng)) / quads;
+      const double r = j % 2 == 0 ? 1.0 + 0.1 * u(rng) : 1.6 + 0.1 * u(rng);
+      link.push_back({r * std::cos(t), r * std::sin(t)});
+    }
+    const Point2 p{0.3 * u(rng), 0.3 * u(rng)};
+    const std::size_t n = link.size();
+    double tx = 0.0, ty = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 v = link[i], next = link[(i + 1) % n], prev = link[(i + n - 1) % n];
+      const double to_next = std::atan2(next.y - v.y, next.x - v.x);
+      double angle = std::atan2(prev.y - v.y, prev.x - v.x) - to_next;  // from next to prev, CCW
+      while (angle <= 0) angle += 2 * pi;
+      const double bisector = to_next + angle / 2, r = std::hypot(p.x - v.x, p.y - v.y);
+      tx += v.x + r * std::cos(bisector);
+      ty += v.y + r * std::sin(bisector);
+    }
+    const Point2 t = detail::smoothing_angle_target(p, link);
+    SCOPED_TRACE(trial);
+    EXPECT_NEAR(t.x, tx / double(n), 1e-12);
+    EXPECT_NEAR(t.y, ty / double(n), 1e-12);
+  }
+}
+
 TEST(Smoothing, ZeroIterationsIsNoOp) {
   const auto ring = square_ring(4);
   Dcel d = filled(ring);
