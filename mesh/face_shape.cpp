@@ -70,10 +70,10 @@ bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j)
   // Whether a node strictly between from and to (along the cycle) turns: the first turning node
   // from from + 1 on lies before to.
   auto arc_turns = [&](std::uint32_t from, std::uint32_t to) {
-    const std::uint32_t len = (to + n - from) % n;
-    return 1 + std::uint64_t(shape.to_turn[(from + 1) % n]) < len;
+    const std::uint32_t len = wrap(to + n - from, n);
+    return 1 + std::uint64_t(shape.to_turn[wrap(from + 1, n)]) < len;
   };
-  if (i == j || (i + 1) % n == j || (j + 1) % n == i) return false;
+  if (i == j || wrap(i + 1, n) == j || wrap(j + 1, n) == i) return false;
   return arc_turns(i, j) && arc_turns(j, i);
 }
 
@@ -82,9 +82,9 @@ bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t
   const Point2 p = shape.points[i], q = shape.points[j];
   const double clearance =
       chord_clearance(a, std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)}));
-  for (const std::uint32_t k : {(i + 1) % n, (i + n - 1) % n})
+  for (const std::uint32_t k : {wrap(i + 1, n), wrap(i + n - 1, n)})
     if (passes_near(p, shape.points[k], q, clearance)) return false;
-  for (const std::uint32_t k : {(j + 1) % n, (j + n - 1) % n})
+  for (const std::uint32_t k : {wrap(j + 1, n), wrap(j + n - 1, n)})
     if (passes_near(q, shape.points[k], p, clearance)) return false;
   return true;
 }

@@ -8,6 +8,12 @@
 
 namespace quadra::mesh {
 
+/// k mod n for k < 2n (a cycle index one lap ahead at most), without a division: the planners
+/// step around face cycles in their innermost loops.
+[[nodiscard]] inline std::uint32_t wrap(std::uint32_t k, std::uint32_t n) {
+  return k >= n ? k - n : k;
+}
+
 /// A snapshot of a face's outer cycle with per-node geometry.
 struct FaceShape {
   std::vector<HalfedgeId> halfedges;  ///< cycle, halfedges[i] leaves node i

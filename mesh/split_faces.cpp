@@ -102,7 +102,7 @@ double piece_area(const FaceShape& s, const std::vector<double>& prefix, std::ui
 /// The corner of the face at node u, for the shared cost terms.
 Corner corner_at(const FaceShape& s, std::uint32_t u) {
   const std::uint32_t n = s.size();
-  return {s.points[(u + n - 1) % n], s.points[u], s.points[(u + 1) % n]};
+  return {s.points[wrap(u + n - 1, n)], s.points[u], s.points[wrap(u + 1, n)]};
 }
 
 /// Whether the angle between vectors u and v is under kCornerAngleDeg: the same test as
@@ -149,9 +149,10 @@ struct CornerList {
 CornerList piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
   const std::uint32_t n = s.size();
   CornerList pos;
-  const std::uint32_t len = (j + n - i) % n;
+  const std::uint32_t len = wrap(j + n - i, n);
   // Angle at i inside this piece: between the chord (i -> j) and the edge i -> i+1.
-  if (sharper_than_corner(sub(s.points[j], s.points[i]), sub(s.points[(i + 1) % n], s.points[i])))
+  if (sharper_than_corner(sub(s.points[j], s.points[i]),
+                          sub(s.points[wrap(i + 1, n)], s.points[i])))
     pos.push_back(0);
   // Interior corners from the sorted corner list (the same test as face_shape's), O(log n + 5):
   // a piece with more than four corners is not structured, so the walk stops at five.
@@ -159,13 +160,13 @@ CornerList piece_corners(const FaceShape& s, std::uint32_t i, std::uint32_t j) {
   auto it = std::upper_bound(corners.begin(), corners.end(), i);
   for (std::size_t seen = 0; seen < corners.size() && pos.size() < 5; ++seen, ++it) {
     if (it == corners.end()) it = corners.begin();
-    const std::uint32_t off = (*it + n - i) % n;
+    const std::uint32_t off = wrap(*it + n - i, n);
     if (off == 0 || off >= len) break;
     pos.push_back(off);
   }
   if (pos.size() >= 5) return pos;  // not four corners whatever the ends are
   // Angle at j inside this piece: between the edge j -> j-1 and the chord j -> i.
-  const Point2 back = s.points[(j + n - 1) % n];
+  const Point2 back = s.points[wrap(j + n - 1, n)];
   if (sharper_than_corner(sub(back, s.points[j]), sub(s.points[i], s.points[j])))
     pos.push_back(len);
   return pos;
@@ -203,7 +204,7 @@ std::optional<std::uint32_t> nearest_hit(const FaceShape& s, std::uint32_t i, Po
   double best_t = INFINITY;
   std::optional<std::uint32_t> best;
   for (std::uint32_t step = 0; step < count; ++step) {
-    const std::uint32_t k = (first + step) % n, k1 = (k + 1) % n;
+    const std::uint32_t k = wrap(first + step, n), k1 = wrap(k + 1, n);
     if (k == i || k1 == i) continue;
     const Point2 a = s.points[k], b = s.points[k1];
     const Point2 e = sub(b, a);
@@ -229,7 +230,7 @@ std::optional<std::uint32_t> ray_target(const FaceShape& s, std::uint32_t i, Poi
   const std::uint32_t n = s.size();
   const Point2 o = s.points[i];
   auto left_of_ray = [&](std::uint32_t m) {  // node i + m on the ray's left (or on it)
-    const Point2 v = sub(s.points[(i + m) % n], o);
+    const Point2 v = sub(s.points[wrap(i + m, n)], o);
     return d.x * v.y - d.y * v.x >= 0.0;
   };
   constexpr std::uint32_t kLinear = 16;  // small faces: every edge
@@ -274,7 +275,7 @@ struct ChordTerms {
              std::uint32_t j_, const CostWeights& w)
       : i(i_), j(j_) {
     const std::uint32_t n = s.size();
-    n1 = (j + n - i) % n;
+    n1 = wrap(j + n - i, n);
     len = norm(sub(s.points[j], s.points[i]));
     const double a1 = piece_area(s, prefix, i, j), a2 = s.area - a1;
     const double phi = convex_angle_term(corner_at(s, i), corner_at(s, j));
@@ -358,7 +359,7 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
             (s.corners[(q + 3) % 4] + n - k) % n;  // on side C, k before its end
         if (!chord_is_interior(s, i, j) || !chord_is_conditioned(s, i, j, a)) continue;
         const double len = norm(sub(s.points[j], s.points[i]));
-        const std::uint32_t n1 = (j + n - i) % n;
+        const std::uint32_t n1 = wrap(j + n - i, n);
         if (nD % 2 != n1 % 2 || nD >= n1 || nD >= n - n1) continue;
         if (!(nD * a <= kPeelRatio * len && len <= kPeelRatio * nD * a)) continue;
         // The patch's angles at the chord's ends: near-right, or the grid is skewed.
@@ -381,7 +382,7 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
     for (Point2 d : cast_directions(s, i)) {
       const auto hit = ray_target(s, i, d);
       if (!hit) continue;
-      for (std::uint32_t dj : {0u, 1u, n - 1}) consider(i, (*hit + dj) % n);
+      for (std::uint32_t dj : {0u, 1u, n - 1}) consider(i, wrap(*hit + dj, n));
     }
   }
   return best;
