@@ -284,19 +284,23 @@ std::pair<double, std::string> gmsh_size(const std::string& method, const std::s
                                          const BenchArgs& args) {
   const double h0 = gmsh_default_size(method, a);
   if (std::isnan(target) || args.gmsh_fit_runs <= 0) return {h0, "ok"};
-  std::string first_status;
+  std::string first_status, failure;  // the first run's status; a later run's failure
   const SizeFit fit = fit_size_to_count(h0, target, args.gmsh_fit_runs, kGmshFitTolerance,
                                         [&](double h) -> std::optional<std::uint64_t> {
                                           const auto [f, status] =
                                               run_guarded(method, polygon, h, args, false, {});
                                           if (first_status.empty()) first_status = status;
-                                          if (status != "ok") return std::nullopt;
+                                          if (status != "ok") {
+                                            failure = status;
+                                            return std::nullopt;
+                                          }
                                           return f.quads;
                                         });
   if (fit.count > 0)
     std::cerr << "quadra bench: " << method << " on " << name << ": h = " << fit.size << " gives "
               << fit.count << " quads for " << num(target, 0) << " (" << fit.runs
-              << (fit.runs == 1 ? " run" : " runs") << (fit.within ? "" : ", the closest") << ")\n";
+              << (fit.runs == 1 ? " run" : " runs") << (fit.within ? "" : ", the closest")
+              << (failure.empty() ? "" : "; the last fitting run: " + failure) << ")\n";
   return {fit.size, fit.count > 0 ? "ok" : first_status};
 }
 
@@ -449,8 +453,10 @@ int run_bench(const BenchArgs& args) {
         for (std::size_t j = first; j < rows.size(); ++j)
           if (rows[j].method == "direct" && rows[i].status == "ok" && rows[j].status == "ok") {
             rows[i].direct_ratio = rows[i].f.seconds / rows[j].f.seconds;
-            rows[i].direct_throughput = (double(rows[j].f.quads) / rows[j].f.seconds) /
-                                        (double(rows[i].f.quads) / rows[i].f.seconds);
+            // No quads (CGAL's triangles): no throughput to compare, an empty cell.
+            if (rows[i].f.quads > 0)
+              rows[i].direct_throughput = (double(rows[j].f.quads) / rows[j].f.seconds) /
+                                          (double(rows[i].f.quads) / rows[i].f.seconds);
           }
     }
   }

@@ -31,7 +31,9 @@ SizeFit fit_size_to_count(double h0, double target, int max_runs, double toleran
     double p = 2.0;
     if (prev_h > 0.0 && std::abs(std::log(h / prev_h)) > 1e-3 && prev_count > 0.0)
       p = std::clamp(-std::log(double(*count) / prev_count) / std::log(h / prev_h), 0.5, 4.0);
-    const double factor = std::clamp(std::pow(double(*count) / target, 1.0 / p), 0.25, 4.0);
+    // A smaller h at most halves it (at most 4 times the elements, if the count goes as 1/h²:
+    // a flat count gives p = 0.5, and a step as large could ask a mesher for 16 times the target).
+    const double factor = std::clamp(std::pow(double(*count) / target, 1.0 / p), 0.5, 4.0);
     prev_h = h;
     prev_count = double(*count);
     h *= factor;

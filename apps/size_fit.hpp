@@ -21,8 +21,8 @@ struct SizeFit {
 /// Inputs: start size h0 > 0 (polygon units), target > 0 elements, at most max_runs >= 1 calls
 /// of count_at (the element count at a size, or nothing when that run failed). Each step assumes
 /// count ~ c / h^p and takes p from the last two runs (p = 2 for the first step), clamped to
-/// [0.5, 4], and a step of at most 4x in h. Output: the best size found; count_at's failure at
-/// the first size gives runs = 1, count = 0, within = false.
+/// [0.5, 4], and a step in h of at most 4x up and 2x down. Output: the best size found; count_at's
+/// failure at the first size gives runs = 1, count = 0, within = false.
 SizeFit fit_size_to_count(double h0, double target, int max_runs, double tolerance,
                           const std::function<std::optional<std::uint64_t>(double)>& count_at);
 

@@ -10,3 +10,7 @@ target_link_libraries(quadra_mesh PRIVATE Threads::Threads)
 # compiler emits the bare instruction (no check and library call per root) and may vectorize;
 # the results are the same bits. Smoothing at 1e6 quads on norway: 11% faster.
 target_compile_options(quadra_mesh PRIVATE -fno-math-errno)
+# No fused multiply-adds: the mesh must be the same bits on every x86-64 build, and smoothing's
+# two-lane evaluations (mesh/smoothing.cpp) must equal its one-by-one ones. The baseline target
+# has no FMA anyway; this keeps it so under -march=native and the like.
+target_compile_options(quadra_mesh PRIVATE -ffp-contract=off)

@@ -211,7 +211,7 @@ bool prepare_ring(Scratch& s) {
   // Two edges at a time (nl is even): a point's (x, y) in one register, the two squared
   // lengths ex·ex + ey·ey in the lanes of another; the same operations as the loop below.
   static_assert(sizeof(Point2) == 2 * sizeof(double));
-  const double* xy = &s.link[0].x;
+  const double* xy = reinterpret_cast<const double*>(s.link.data());
   for (std::size_t k = 0; k < nl; k += 2) {
     const __m128d v0 = _mm_loadu_pd(xy + 2 * k), v1 = _mm_loadu_pd(xy + 2 * k + 2);
     const __m128d v2 = _mm_loadu_pd(xy + (k + 2 == nl ? 0 : 2 * k + 4));
@@ -418,24 +418,67 @@ std::array<LocalQuality, 2> local_quality_pair(const Point2& p0, const Point2& p
 #endif
 }
 
-/// Angle-based target: mean over the link vertices V of P rotated about V onto the bisector
-/// of the link angle at V. Without trigonometry: the rotated point is V + |P − V|·w, w the
-/// unit bisector of the angle from V's next link neighbour counter-clockwise to its previous
-/// one (flipped if P lies outside that angle, as the rotation by half the angle difference
-/// would put it). Reads s.link, s.edge, s.inv_edge (prepare).
-Point2 angle_target(const Point2& p, Scratch& s) {
-  std::vector<Point2>& link = s.link;
-  std::vector<Point2>& unit = s.unit;
-  const std::size_t n = link.size();
-  unit.resize(n);
+/// s.unit: the link edges s.edge scaled by their inverse lengths (prepare_ring done).
+void unit_edges(Scratch& s) {
+  const std::size_t n = s.link.size();
+  s.unit.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    unit[i] = {s.edge[i].x * s.inv_edge[i], s.edge[i].y * s.inv_edge[i]};
+    s.unit[i] = {s.edge[i].x * s.inv_edge[i], s.edge[i].y * s.inv_edge[i]};
+}
+
+/// The angle-based target, one link vertex at a time: mean over the link vertices V of P
+/// rotated about V onto the bisector of the link angle at V. Without trigonometry: the rotated
+/// point is V + |P − V|·w, w the unit bisector of the angle from V's next link neighbour
+/// counter-clockwise to its previous one (flipped if P lies outside that angle, as the rotation by
+/// half the angle difference would put it). Reads s.link, s.edge, s.inv_edge (prepare). The
+/// reference of angle_target (two at a time, the same value to the bit), and angle_target itself
+/// without SSE2.
+Point2 angle_target_one_by_one(const Point2& p, Scratch& s) {
+  unit_edges(s);
+  const std::vector<Point2>& link = s.link;
+  const std::vector<Point2>& unit = s.unit;
+  const std::size_t n = link.size();
   // Square roots and divisions are most of this loop's cost: the bisector w is left
   // unnormalised and |P − V|·w/|w| taken as sqrt(|P − V|² / |w|²)·w (one of each per vertex).
   Point2 t{0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& v = link[i];
+    const Point2 ep = unit[i], em_in = unit[i == 0 ? n - 1 : i - 1];
+    const Point2 em{-em_in.x, -em_in.y};  // towards the previous link vertex
+    const double ux = p.x - v.x, uy = p.y - v.y;
+    const double cr = ep.x * em.y - ep.y * em.x, dt = ep.x * em.x + ep.y * em.y;
+    Point2 w;
+    if (dt < 0.0) {
+      // Obtuse to reflex: the left normal of ep − em (well conditioned near 180°, where
+      // ep + em cancels); it is on the left of ep since ep·(ep − em) = 1 − dt > 0.
+      w = {em.y - ep.y, ep.x - em.x};
+    } else {
+      const double bx = ep.x + em.x, by = ep.y + em.y;
+      w = cr >= 0.0 ? Point2{bx, by} : Point2{-bx, -by};
+    }
+    // P inside the angle from ep counter-clockwise to em: a_plus <= alpha.
+    const double cu = ep.x * uy - ep.y * ux;  // ep x u
+    const double ue = ux * em.y - uy * em.x;  // u x em
+    const bool inside = cr >= 0.0 ? (cu >= 0.0 && ue >= 0.0) : (cu >= 0.0 || ue >= 0.0);
+    if (!inside) w = {-w.x, -w.y};
+    const double k = std::sqrt((ux * ux + uy * uy) / (w.x * w.x + w.y * w.y));
+    t.x += v.x + k * w.x;
+    t.y += v.y + k * w.y;
+  }
+  return {t.x / double(n), t.y / double(n)};
+}
+
+/// The angle-based target (angle_target_one_by_one's value) two link vertices at a time in
+/// SSE2 lanes.
+Point2 angle_target(const Point2& p, Scratch& s) {
 #if defined(__SSE2__)
-  // Two link vertices at a time (n is even), each lane doing the loop's operations below, its
-  // branches as selections of the values they choose; the contributions are summed in order.
+  unit_edges(s);
+  const std::vector<Point2>& link = s.link;
+  const std::vector<Point2>& unit = s.unit;
+  const std::size_t n = link.size();
+  Point2 t{0.0, 0.0};
+  // Two link vertices at a time (n is even), each lane doing angle_target_one_by_one's operations,
+  // its branches as selections of the values they choose; the contributions summed in order.
   const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y), zero = _mm_setzero_pd();
   const __m128d sign = _mm_set1_pd(-0.0);
   auto select = [](__m128d m, __m128d a, __m128d b) {
@@ -473,32 +516,9 @@ Point2 angle_target(const Point2& p, Scratch& s) {
     t.y += cy[1];
   }
   return {t.x / double(n), t.y / double(n)};
+#else
+  return angle_target_one_by_one(p, s);
 #endif
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2& v = link[i];
-    const Point2 ep = unit[i], em_in = unit[i == 0 ? n - 1 : i - 1];
-    const Point2 em{-em_in.x, -em_in.y};  // towards the previous link vertex
-    const double ux = p.x - v.x, uy = p.y - v.y;
-    const double cr = ep.x * em.y - ep.y * em.x, dt = ep.x * em.x + ep.y * em.y;
-    Point2 w;
-    if (dt < 0.0) {
-      // Obtuse to reflex: the left normal of ep − em (well conditioned near 180°, where
-      // ep + em cancels); it is on the left of ep since ep·(ep − em) = 1 − dt > 0.
-      w = {em.y - ep.y, ep.x - em.x};
-    } else {
-      const double bx = ep.x + em.x, by = ep.y + em.y;
-      w = cr >= 0.0 ? Point2{bx, by} : Point2{-bx, -by};
-    }
-    // P inside the angle from ep counter-clockwise to em: a_plus <= alpha.
-    const double cu = ep.x * uy - ep.y * ux;  // ep x u
-    const double ue = ux * em.y - uy * em.x;  // u x em
-    const bool inside = cr >= 0.0 ? (cu >= 0.0 && ue >= 0.0) : (cu >= 0.0 || ue >= 0.0);
-    if (!inside) w = {-w.x, -w.y};
-    const double k = std::sqrt((ux * ux + uy * uy) / (w.x * w.x + w.y * w.y));
-    t.x += v.x + k * w.x;
-    t.y += v.y + k * w.y;
-  }
-  return {t.x / double(n), t.y / double(n)};
 }
 
 class Smoother {
@@ -897,6 +917,11 @@ SmoothingQuality as_test_quality(const LocalQuality& q) {
 Point2 smoothing_angle_target(const Point2& p, const std::vector<Point2>& link) {
   Scratch s = prepared(link);
   return angle_target(p, s);
+}
+
+Point2 smoothing_angle_target_one_by_one(const Point2& p, const std::vector<Point2>& link) {
+  Scratch s = prepared(link);
+  return angle_target_one_by_one(p, s);
 }
 
 SmoothingQuality smoothing_local_quality(const Point2& p, const std::vector<Point2>& link,

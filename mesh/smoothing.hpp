@@ -41,6 +41,10 @@ SmoothingQuality smoothing_local_quality(const Point2& p, const std::vector<Poin
 /// bisector of the link polygon's angle at V. The ring must be valid. For tests.
 Point2 smoothing_angle_target(const Point2& p, const std::vector<Point2>& link);
 
+/// The same computed one link vertex at a time (the reference the sweeps' two-at-a-time loop
+/// must equal to the bit). For tests.
+Point2 smoothing_angle_target_one_by_one(const Point2& p, const std::vector<Point2>& link);
+
 /// The same at p0 and p1 at once (the two-lane evaluation the sweeps use): equal, to the bit, to
 /// two calls of smoothing_local_quality. For tests.
 std::array<SmoothingQuality, 2> smoothing_local_quality_pair(const Point2& p0, const Point2& p1,

@@ -88,6 +88,7 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
       EXPECT_EQ(mc["problems"], nlohmann::json::array({"no quadrilateral elements"}));
       EXPECT_EQ(row.at("quads"), "0");
       EXPECT_EQ(row.at("sj_min"), "");
+      EXPECT_EQ(row.at("direct_throughput"), "");  // no quads, no throughput
       continue;
     }
     if (!method.starts_with("gmsh")) {
@@ -107,8 +108,10 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
     if (row.at("quads") != "0") {
       const double qd = std::stod(rows[0].at("quads")), sd = std::stod(rows[0].at("seconds"));
       const double q = std::stod(row.at("quads")), s = std::stod(row.at("seconds"));
-      EXPECT_NEAR(std::stod(row.at("direct_throughput")), (qd / sd) / (q / s),
-                  0.01 + 1e-3 * (qd / sd) / (q / s));
+      // The cells are rounded: seconds to 1e-6 s, the ratio to 0.01.
+      const double r = (qd / sd) / (q / s);
+      EXPECT_NEAR(std::stod(row.at("direct_throughput")), r,
+                  0.006 + r * (1e-3 + 5e-7 / sd + 5e-7 / s));
     }
     if (method == "tri-merge") {
       EXPECT_GT(std::stoul(row.at("triangles")), 0u);

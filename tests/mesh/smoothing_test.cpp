@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "mesh/face_fill.hpp"
 #include "mesh/fill_test_util.hpp"
@@ -374,6 +375,40 @@ TEST(Smoothing, AngleTargetIsTheMeanOfTheRotationsOntoTheBisectors) {
     EXPECT_NEAR(t.x, tx / double(n), 1e-12);
     EXPECT_NEAR(t.y, ty / double(n), 1e-12);
   }
+}
+
+TEST(Smoothing, AngleTargetTwoAtATimeIsOneByOneToTheBit) {
+  // Every branch of the bisector: rings with the diagonal neighbours pulled in or pushed out
+  // (link angles from sharp to over 270° at the edge neighbours), P inside and far outside
+  // the ring (P outside a vertex's angle flips the bisector).
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double pi = std::acos(-1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int quads = 3 + trial % 6;
+    std::vector<Point2> link;
+    for (int j = 0; j < 2 * quads; ++j) {
+      const double t = pi * (j + 0.3 * u(rng)) / quads;
+      const double r = j % 2 == 0 ? 1.0 + 0.2 * u(rng) : 1.2 + 0.9 * u(rng);
+      link.push_back({r * std::cos(t), r * std::sin(t)});
+    }
+    for (const Point2 p : {Point2{0.2 * u(rng), 0.2 * u(rng)}, Point2{3 * u(rng), 3 * u(rng)},
+                           Point2{0.9 * u(rng), 0.9 * u(rng)}}) {
+      Point2 one{}, two{};
+      try {
+        one = detail::smoothing_angle_target_one_by_one(p, link);
+        two = detail::smoothing_angle_target(p, link);
+      } catch (const std::invalid_argument&) {
+        continue;  // a far corner not convex: not a ring smoothing visits
+      }
+      SCOPED_TRACE(trial);
+      EXPECT_EQ(two.x, one.x);
+      EXPECT_EQ(two.y, one.y);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 600);  // about 870: the rest have a far corner that is not convex
 }
 
 TEST(Smoothing, ZeroIterationsIsNoOp) {
