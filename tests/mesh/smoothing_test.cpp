@@ -342,6 +342,22 @@ TEST(Smoothing, PairedQualityIsTheSingleOneToTheBit) {
   EXPECT_EQ(detail::smoothing_local_quality({0, 0}, square, -INFINITY).min_sj, 1.0);
 }
 
+/// A random link ring of `quads` quads around the origin: 2·quads nodes at angles π·(j + jitter·u)
+/// / quads, edge neighbours (even j) at radius 1 + edge_spread·u, diagonal ones at
+/// diag_radius + diag_spread·u, u uniform in [−1, 1].
+std::vector<Point2> random_link(std::mt19937& rng, int quads, double jitter, double edge_spread,
+                                double diag_radius, double diag_spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double pi = std::acos(-1.0);
+  std::vector<Point2> link;
+  for (int j = 0; j < 2 * quads; ++j) {
+    const double t = pi * (j + jitter * u(rng)) / quads;
+    const double r = j % 2 == 0 ? 1.0 + edge_spread * u(rng) : diag_radius + diag_spread * u(rng);
+    link.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return link;
+}
+
 TEST(Smoothing, AngleTargetIsTheMeanOfTheRotationsOntoTheBisectors) {
   // Against the rotation written with angles (Zhou & Shimada): P turned about each link vertex V
   // onto the bisector of the link polygon's angle at V, |P − V| kept; the mean of these. Convex
@@ -352,12 +368,7 @@ TEST(Smoothing, AngleTargetIsTheMeanOfTheRotationsOntoTheBisectors) {
   const double pi = std::acos(-1.0);
   for (int trial = 0; trial < 100; ++trial) {
     const int quads = 3 + trial % 6;
-    std::vector<Point2> link;
-    for (int j = 0; j < 2 * quads; ++j) {
-      const double t = pi * (j + 0.2 * u(rng)) / quads;
-      const double r = j % 2 == 0 ? 1.0 + 0.1 * u(rng) : 1.6 + 0.1 * u(rng);
-      link.push_back({r * std::cos(t), r * std::sin(t)});
-    }
+    const std::vector<Point2> link = random_link(rng, quads, 0.2, 0.1, 1.6, 0.1);
     const Point2 p{0.3 * u(rng), 0.3 * u(rng)};
     const std::size_t n = link.size();
     double tx = 0.0, ty = 0.0;
@@ -383,16 +394,10 @@ TEST(Smoothing, AngleTargetTwoAtATimeIsOneByOneToTheBit) {
   // the ring (P outside a vertex's angle flips the bisector).
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double pi = std::acos(-1.0);
   int compared = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const int quads = 3 + trial % 6;
-    std::vector<Point2> link;
-    for (int j = 0; j < 2 * quads; ++j) {
-      const double t = pi * (j + 0.3 * u(rng)) / quads;
-      const double r = j % 2 == 0 ? 1.0 + 0.2 * u(rng) : 1.2 + 0.9 * u(rng);
-      link.push_back({r * std::cos(t), r * std::sin(t)});
-    }
+    const std::vector<Point2> link = random_link(rng, quads, 0.3, 0.2, 1.2, 0.9);
     for (const Point2 p : {Point2{0.2 * u(rng), 0.2 * u(rng)}, Point2{3 * u(rng), 3 * u(rng)},
                            Point2{0.9 * u(rng), 0.9 * u(rng)}}) {
       Point2 one{}, two{};
