@@ -40,8 +40,16 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Every method, in row order (the --method names of quadra mesh, plus Gmsh's two settings).
-const std::vector<std::string> kMethods = {"direct", "tri-merge", "cgal-triangles", "gmsh-blossom",
-                                           "gmsh-allquad"};
+const std::vector<std::string> kMethods = {"direct",           "tri-merge",    "cgal-triangles",
+                                           "gmsh-blossom",     "gmsh-allquad", "gmsh-alg6-blossom",
+                                           "gmsh-alg6-allquad"};
+
+/// kMethods as the comma-separated list the messages and --help show.
+std::string method_list() {
+  std::string out;
+  for (const auto& m : kMethods) out += (out.empty() ? "" : ",") + m;
+  return out;
+}
 
 /// What the user asked for on the command line.
 struct BenchArgs {
@@ -116,9 +124,8 @@ std::vector<std::string> chosen_methods(const BenchArgs& args) {
   std::string tok;
   while (std::getline(in, tok, ',')) {
     if (std::find(kMethods.begin(), kMethods.end(), tok) == kMethods.end())
-      throw geometry::InputError("--methods: unknown method '" + tok +
-                                 "' (use direct, tri-merge, cgal-triangles, gmsh-blossom, "
-                                 "gmsh-allquad)");
+      throw geometry::InputError("--methods: unknown method '" + tok + "' (use " + method_list() +
+                                 ")");
     if (tok.rfind("gmsh", 0) == 0 && !args.with_gmsh)
       throw geometry::InputError("--methods: " + tok + " needs --with-gmsh");
     wanted.push_back(tok);
@@ -158,7 +165,7 @@ mesh::MixedMesh as_mixed(mesh::QuadMesh&& q) {
 /// the all-quad subdivision splits every element into 4 (quads) or 3 (triangles), so its coarse
 /// size is h = 2a (the rule of the anchor CSV on the square).
 double gmsh_default_size(const std::string& method, double a) {
-  return method == "gmsh-blossom" ? a : 2.0 * a;
+  return method.ends_with("-blossom") ? a : 2.0 * a;
 }
 
 /// Runs one method once: the mesh in memory (reading and writing files excluded). a: the
@@ -179,7 +186,9 @@ mesh::MixedMesh run_method(const std::string& method, const geometry::Polygon& p
                                 matching ? mesh::MergeMethod::matching : mesh::MergeMethod::greedy);
   if (method == "cgal-triangles") return mesh::triangulate_polygon(polygon, t);
   if (method == "gmsh-blossom") return gmsh_mesh(polygon, a, GmshSetting::blossom);
-  return gmsh_mesh(polygon, a, GmshSetting::allquad);
+  if (method == "gmsh-allquad") return gmsh_mesh(polygon, a, GmshSetting::allquad);
+  if (method == "gmsh-alg6-blossom") return gmsh_mesh(polygon, a, GmshSetting::alg6_blossom);
+  return gmsh_mesh(polygon, a, GmshSetting::alg6_allquad);
 }
 
 /// The table's figures of a mesh.
@@ -496,9 +505,9 @@ void add_bench_command(CLI::App& app, Action& action) {
   cmd->add_option("--format", args->format, "md (default) or csv")
       ->check(CLI::IsMember({"md", "csv"}));
   cmd->add_flag("--with-gmsh", args->with_gmsh,
-                "Also run Gmsh (frontal-quad + Blossom, and its all-quad subdivision)");
-  cmd->add_option("--methods", args->methods,
-                  "Only these: direct,tri-merge,cgal-triangles,gmsh-blossom,gmsh-allquad");
+                "Also run Gmsh: frontal-quad (8) + Blossom, the same + all-quad subdivision "
+                "(the anchor's two settings), and both on Frontal-Delaunay (6)");
+  cmd->add_option("--methods", args->methods, "Only these: " + method_list());
   cmd->add_flag("--matching", args->matching,
                 "tri-merge by maximum-weight matching instead of greedily");
   cmd->add_option("--write-meshes", args->write_meshes,

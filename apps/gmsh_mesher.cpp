@@ -62,8 +62,8 @@ const GmshModule& gmsh_module() {
         m.error += (m.error.empty() ? "" : "; ") + std::string(dlerror());
         continue;
       }
-      m.version = reinterpret_cast<QuadraGmshVersionFn>(dlsym(handle, "quadra_gmsh_version_v1"));
-      m.mesh = reinterpret_cast<QuadraGmshMeshFn>(dlsym(handle, "quadra_gmsh_mesh_v1"));
+      m.version = reinterpret_cast<QuadraGmshVersionFn>(dlsym(handle, "quadra_gmsh_version_v2"));
+      m.mesh = reinterpret_cast<QuadraGmshMeshFn>(dlsym(handle, "quadra_gmsh_mesh_v2"));
       if (m.version != nullptr && m.mesh != nullptr) return m;
       m.error += (m.error.empty() ? "" : "; ") + path.string() + ": not a quadra Gmsh module";
       m.version = nullptr, m.mesh = nullptr;
@@ -89,8 +89,9 @@ mesh::MixedMesh gmsh_mesh(const geometry::Polygon& polygon, double h, GmshSettin
                              " could not be loaded: " + m.error);
   mesh::MixedMesh out;
   std::string error;
-  if (!m.mesh(&polygon, h, setting == GmshSetting::allquad, &out, &error))
-    throw std::runtime_error(error);
+  const bool alg6 = setting == GmshSetting::alg6_blossom || setting == GmshSetting::alg6_allquad;
+  const bool allquad = setting == GmshSetting::allquad || setting == GmshSetting::alg6_allquad;
+  if (!m.mesh(&polygon, h, alg6 ? 6 : 8, allquad, &out, &error)) throw std::runtime_error(error);
   return out;
 }
 

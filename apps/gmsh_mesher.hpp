@@ -8,11 +8,14 @@
 
 namespace quadra::apps {
 
-/// The Gmsh settings of the anchor figures (/work/shared/data/polygons/gmsh-anchor.csv).
+/// Gmsh settings: the two of the anchor figures (/work/shared/data/polygons/gmsh-anchor.csv)
+/// and the same two on Gmsh's Frontal-Delaunay (6), which is faster on most inputs.
 enum class GmshSetting {
-  blossom,  ///< Mesh.Algorithm 6 (Frontal-Delaunay; 8 crashes in Debian's 4.8.4), RecombineAll,
-            ///< RecombinationAlgorithm 1 (Blossom)
-  allquad,  ///< the same + Mesh.SubdivisionAlgorithm 1 (all-quad by splitting)
+  blossom,       ///< Mesh.Algorithm 8 (Frontal-Delaunay for quads; CrossFieldClosestPoint 0),
+                 ///< RecombineAll, RecombinationAlgorithm 1 (Blossom)
+  allquad,       ///< the same + Mesh.SubdivisionAlgorithm 1 (all-quad by splitting)
+  alg6_blossom,  ///< Mesh.Algorithm 6 (Frontal-Delaunay), RecombineAll, Blossom
+  alg6_allquad,  ///< the same + Mesh.SubdivisionAlgorithm 1
 };
 
 /// True when quadra was built with Gmsh's C++ API.

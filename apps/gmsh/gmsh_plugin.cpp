@@ -36,8 +36,10 @@ void ensure_gmsh() {
   (void)initialized;
 }
 
-/// Meshes as gmsh_mesh (apps/gmsh_mesher.hpp) documents; allquad: Mesh.SubdivisionAlgorithm 1.
-mesh::MixedMesh mesh_with_gmsh(const geometry::Polygon& polygon, double h, bool allquad) {
+/// Meshes as gmsh_mesh (apps/gmsh_mesher.hpp) documents; algorithm: Mesh.Algorithm (8 or 6);
+/// allquad: Mesh.SubdivisionAlgorithm 1.
+mesh::MixedMesh mesh_with_gmsh(const geometry::Polygon& polygon, double h, int algorithm,
+                               bool allquad) {
   ensure_gmsh();
   gmsh::clear();
   gmsh::model::add("quadra");
@@ -58,10 +60,14 @@ mesh::MixedMesh mesh_with_gmsh(const geometry::Polygon& polygon, double h, bool 
   }
   gmsh::model::geo::addPlaneSurface(loops);
   gmsh::model::geo::synchronize();
-  // The anchor CSV used Mesh.Algorithm 8 (Frontal-Delaunay for quads), but Debian's Gmsh 4.8.4
-  // segfaults in it on this machine (in backgroundMesh::getAngle; the gmsh command line too,
-  // even on the unit square), so Frontal-Delaunay (6) + Blossom it is. See docs/benchmarks.md.
-  gmsh::option::setNumber("Mesh.Algorithm", 6);
+  // Frontal-Delaunay for quads (8), the anchor CSV's algorithm, computes its cross field by
+  // closest boundary point by default, which needs Gmsh built with ANN; Debian's 4.8.4 is not,
+  // and there that path leaves the background mesh's octree pointer uninitialized (a segfault
+  // in backgroundMesh::getAngle, or a silent zero angle where the heap happened to be zero).
+  // CrossFieldClosestPoint 0 is 8's other cross field, the Laplace-propagated one, which
+  // reproduces the anchor's quad counts (within 0.2%) and times; docs/benchmarks.md.
+  gmsh::option::setNumber("Mesh.Algorithm", algorithm);
+  gmsh::option::setNumber("Mesh.CrossFieldClosestPoint", 0);
   gmsh::option::setNumber("Mesh.RecombineAll", 1);
   gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);
   gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", allquad ? 1 : 0);
@@ -123,7 +129,7 @@ mesh::MixedMesh mesh_with_gmsh(const geometry::Polygon& polygon, double h, bool 
 }  // namespace
 }  // namespace quadra::apps
 
-extern "C" const char* quadra_gmsh_version_v1() {
+extern "C" const char* quadra_gmsh_version_v2() {
   static const std::string version = [] {
     quadra::apps::ensure_gmsh();
     std::string v;
@@ -133,12 +139,12 @@ extern "C" const char* quadra_gmsh_version_v1() {
   return version.c_str();
 }
 
-extern "C" bool quadra_gmsh_mesh_v1(const quadra::geometry::Polygon* polygon, double h,
-                                    bool allquad, quadra::mesh::MixedMesh* out,
+extern "C" bool quadra_gmsh_mesh_v2(const quadra::geometry::Polygon* polygon, double h,
+                                    int algorithm, bool allquad, quadra::mesh::MixedMesh* out,
                                     std::string* error) {
   // No exception may cross the C interface: it comes back as the message.
   try {
-    *out = quadra::apps::mesh_with_gmsh(*polygon, h, allquad);
+    *out = quadra::apps::mesh_with_gmsh(*polygon, h, algorithm, allquad);
     return true;
   } catch (const std::exception& e) {
     *error = e.what();

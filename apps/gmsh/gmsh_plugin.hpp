@@ -9,13 +9,15 @@
 #include "mesh/mixed_mesh.hpp"
 
 /// Gmsh's version string ("4.8.4"); initializes Gmsh on first use.
-extern "C" const char* quadra_gmsh_version_v1();
+extern "C" const char* quadra_gmsh_version_v2();
 
-/// Meshes *polygon with Gmsh at size h (all-quad subdivision if allquad) into *out, as
+/// Meshes *polygon with Gmsh at size h with 2D algorithm `algorithm` (Gmsh's Mesh.Algorithm: 8
+/// or 6) and Blossom recombination (all-quad subdivision if allquad) into *out, as
 /// quadra::apps::gmsh_mesh documents; false with *error set if Gmsh failed.
-extern "C" bool quadra_gmsh_mesh_v1(const quadra::geometry::Polygon* polygon, double h,
-                                    bool allquad, quadra::mesh::MixedMesh* out, std::string* error);
+extern "C" bool quadra_gmsh_mesh_v2(const quadra::geometry::Polygon* polygon, double h,
+                                    int algorithm, bool allquad, quadra::mesh::MixedMesh* out,
+                                    std::string* error);
 
 /// Function pointer types of the two entry points.
-using QuadraGmshVersionFn = decltype(&quadra_gmsh_version_v1);
-using QuadraGmshMeshFn = decltype(&quadra_gmsh_mesh_v1);
+using QuadraGmshVersionFn = decltype(&quadra_gmsh_version_v2);
+using QuadraGmshMeshFn = decltype(&quadra_gmsh_mesh_v2);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -62,7 +63,9 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = parse_csv(slurp(out));
   std::vector<std::string> methods = {"direct", "tri-merge", "cgal-triangles"};
-  if (gmsh) methods.insert(methods.end(), {"gmsh-blossom", "gmsh-allquad"});
+  if (gmsh)
+    methods.insert(methods.end(),
+                   {"gmsh-blossom", "gmsh-allquad", "gmsh-alg6-blossom", "gmsh-alg6-allquad"});
   ASSERT_EQ(rows.size(), methods.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
@@ -141,6 +144,35 @@ TEST(BenchCommand, GmshSizeIsFittedToTheTargetQuadCount) {
   ASSERT_EQ(frows.size(), 2u);
   EXPECT_NEAR(std::stod(frows[1].at("size")), 2.0 * a, 1e-8);
   EXPECT_EQ(fixed.err.find("h = "), std::string::npos) << fixed.err;
+}
+
+TEST(BenchCommand, GmshsAnchorSettingsGiveTheAnchorsCounts) {
+  // gmsh-blossom and gmsh-allquad are the anchor CSV's settings (Frontal-Delaunay for quads):
+  // at the anchor's h for star5 at 1e4 quads they give its counts within 1.5% (10 406 quads and
+  // 128 triangles; 8 870 quads), where Frontal-Delaunay (6) gives 12 077 and 10 132. Gmsh's
+  // blossom h is the size, the all-quad one twice it. Without Gmsh: skipped.
+  struct Case {
+    std::string method;
+    double size;
+    double quads;
+    double triangles;
+  };
+  for (const Case& c :
+       {Case{"gmsh-blossom", 0.00557044, 10406, 128}, Case{"gmsh-allquad", 0.0063121, 8870, 0}}) {
+    SCOPED_TRACE(c.method);
+    std::ostringstream size;
+    size << std::setprecision(9) << c.size;
+    const auto r = run_quadra("bench --polygons '" + kStar + "' --sizes " + size.str() +
+                              " --with-gmsh --methods " + c.method + " --format csv");
+    if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos)
+      GTEST_SKIP() << "no Gmsh in this build";
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = parse_csv(r.out);
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].at("status"), "ok");
+    EXPECT_NEAR(std::stod(rows[0].at("quads")), c.quads, 0.015 * c.quads);
+    EXPECT_NEAR(std::stod(rows[0].at("triangles")), c.triangles, 0.1 * c.triangles);
+  }
 }
 
 TEST(BenchCommand, AGmshTimeoutWhileFittingIsTheRowsStatus) {
