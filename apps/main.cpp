@@ -7,11 +7,11 @@
 
 #include "apps/commands.hpp"
 #include "apps/heap_counter.hpp"
-#include "apps/huge_pages.hpp"
+#include "apps/startup_environment.hpp"
 #include "geometry/input_error.hpp"
 
 int main(int argc, char** argv) {
-  quadra::apps::reexec_with_huge_pages(argv);
+  quadra::apps::reexec_with_startup_environment(argv);
   if (argc > 1 && std::string_view(argv[1]) == "bench") quadra::apps::heap_counting_start();
   CLI::App app{"quadra: direct all-quadrilateral meshing of 2D polygons and heat conduction"};
   app.require_subcommand(1);

@@ -49,6 +49,7 @@ if(TARGET apps_tests)
   target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/plot_sweep.cpp)
   # quadra bench's fit of Gmsh's size to the target count (tests/apps/size_fit_test.cpp).
   target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/size_fit.cpp)
+  target_sources(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/startup_environment.cpp)
   target_link_libraries(apps_tests PRIVATE PkgConfig::CAIRO)
 endif()
 
