@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -188,7 +189,8 @@ mesh::MixedMesh run_method(const std::string& method, const geometry::Polygon& p
   if (method == "gmsh-blossom") return gmsh_mesh(polygon, a, GmshSetting::blossom);
   if (method == "gmsh-allquad") return gmsh_mesh(polygon, a, GmshSetting::allquad);
   if (method == "gmsh-alg6-blossom") return gmsh_mesh(polygon, a, GmshSetting::alg6_blossom);
-  return gmsh_mesh(polygon, a, GmshSetting::alg6_allquad);
+  if (method == "gmsh-alg6-allquad") return gmsh_mesh(polygon, a, GmshSetting::alg6_allquad);
+  throw std::logic_error("run_method: unknown method " + method);  // chosen_methods validates
 }
 
 /// The table's figures of a mesh.

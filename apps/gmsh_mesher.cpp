@@ -65,7 +65,8 @@ const GmshModule& gmsh_module() {
       m.version = reinterpret_cast<QuadraGmshVersionFn>(dlsym(handle, "quadra_gmsh_version_v2"));
       m.mesh = reinterpret_cast<QuadraGmshMeshFn>(dlsym(handle, "quadra_gmsh_mesh_v2"));
       if (m.version != nullptr && m.mesh != nullptr) return m;
-      m.error += (m.error.empty() ? "" : "; ") + path.string() + ": not a quadra Gmsh module";
+      m.error += (m.error.empty() ? "" : "; ") + path.string() +
+                 ": not a quadra Gmsh module of this version (rebuild it with quadra)";
       m.version = nullptr, m.mesh = nullptr;
     }
     return m;

@@ -8,9 +8,11 @@ namespace quadra::apps {
 
 std::vector<std::pair<std::string, std::string>> startup_additions(const EnvLookup& env) {
   std::vector<std::pair<std::string, std::string>> out;
+  if (env(kStartupMarker) != nullptr) return out;  // re-executed already, or asked not to
   if (env("GLIBC_TUNABLES") == nullptr && env("QUADRA_NO_HUGE_PAGES") == nullptr)
     out.emplace_back("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1");
   if (env("OPENBLAS_THREAD_TIMEOUT") == nullptr) out.emplace_back("OPENBLAS_THREAD_TIMEOUT", "4");
+  if (!out.empty()) out.emplace_back(kStartupMarker, "1");
   return out;
 }
 
@@ -20,10 +22,17 @@ void reexec_with_startup_environment(char** argv) {
 #else
   const auto additions = startup_additions([](const char* name) { return std::getenv(name); });
   if (additions.empty()) return;
-  for (const auto& [name, value] : additions)
-    if (setenv(name.c_str(), value.c_str(), 1) != 0) return;
+  auto unset_all = [&] {
+    for (const auto& [name, value] : additions) unsetenv(name.c_str());
+  };
+  for (const auto& [name, value] : additions) {
+    if (setenv(name.c_str(), value.c_str(), 1) != 0) {
+      unset_all();  // carry on as started, not half set
+      return;
+    }
+  }
   execv("/proc/self/exe", argv);
-  for (const auto& [name, value] : additions) unsetenv(name.c_str());  // exec failed: carry on
+  unset_all();  // exec failed: carry on as started
 #endif
 }
 

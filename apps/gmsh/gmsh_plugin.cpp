@@ -62,10 +62,10 @@ mesh::MixedMesh mesh_with_gmsh(const geometry::Polygon& polygon, double h, int a
   gmsh::model::geo::synchronize();
   // Frontal-Delaunay for quads (8), the anchor CSV's algorithm, computes its cross field by
   // closest boundary point by default, which needs Gmsh built with ANN; Debian's 4.8.4 is not,
-  // and there that path segfaults (backgroundMesh::getAngle: the background mesh's octree
-  // pointer is never set on it). CrossFieldClosestPoint 0 is 8's other cross field, the
-  // Laplace-propagated one, which reproduces the anchor's quad counts (within 1%) and times;
-  // docs/benchmarks.md.
+  // and there that path segfaults (in backgroundMesh::getAngle; as we read Gmsh's source, the
+  // background mesh's octree pointer is never set on that path). CrossFieldClosestPoint 0 is 8's
+  // other cross field, the Laplace-propagated one, which reproduces the anchor's quad counts
+  // (within 1%) and times; docs/benchmarks.md.
   gmsh::option::setNumber("Mesh.Algorithm", algorithm);
   gmsh::option::setNumber("Mesh.CrossFieldClosestPoint", 0);
   gmsh::option::setNumber("Mesh.RecombineAll", 1);

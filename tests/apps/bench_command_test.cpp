@@ -148,9 +148,10 @@ TEST(BenchCommand, GmshSizeIsFittedToTheTargetQuadCount) {
 
 TEST(BenchCommand, GmshsAnchorSettingsGiveTheAnchorsCounts) {
   // gmsh-blossom and gmsh-allquad are the anchor CSV's settings (Frontal-Delaunay for quads):
-  // at the anchor's h for star5 at 1e4 quads they give its counts within 1.5% (10 406 quads and
-  // 128 triangles; 8 870 quads), where Frontal-Delaunay (6) gives 12 077 and 10 132. Gmsh's
-  // blossom h is the size, the all-quad one twice it. Without Gmsh: skipped.
+  // at the anchor's h for star5 at 1e4 quads they give its quad counts within 1.5% (10 406 and
+  // 128 triangles, triangles within 10%; 8 870), and the gmsh-alg6 methods at the same h give
+  // Frontal-Delaunay's (6) 12 077 and 10 132 quads, 16% and 14% more: each method runs its own
+  // algorithm. Gmsh's blossom h is the size, the all-quad one twice it. Without Gmsh: skipped.
   struct Case {
     std::string method;
     double size;
@@ -158,7 +159,9 @@ TEST(BenchCommand, GmshsAnchorSettingsGiveTheAnchorsCounts) {
     double triangles;
   };
   for (const Case& c :
-       {Case{"gmsh-blossom", 0.00557044, 10406, 128}, Case{"gmsh-allquad", 0.0063121, 8870, 0}}) {
+       {Case{"gmsh-blossom", 0.00557044, 10406, 128}, Case{"gmsh-allquad", 0.0063121, 8870, 0},
+        Case{"gmsh-alg6-blossom", 0.00557044, 12077, 0},
+        Case{"gmsh-alg6-allquad", 0.0063121, 10132, 0}}) {
     SCOPED_TRACE(c.method);
     std::ostringstream size;
     size << std::setprecision(9) << c.size;

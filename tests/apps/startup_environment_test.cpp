@@ -23,16 +23,18 @@ Additions additions_in(const std::map<std::string, std::string>& vars) {
 
 const std::pair<std::string, std::string> kHugePages{"GLIBC_TUNABLES", "glibc.malloc.hugetlb=1"};
 const std::pair<std::string, std::string> kBlasSleeps{"OPENBLAS_THREAD_TIMEOUT", "4"};
+const std::pair<std::string, std::string> kMarker{"QUADRA_STARTUP_ENV", "1"};
 
 TEST(StartupEnvironment, AFreshEnvironmentGetsHugePagesAndSleepingBlasThreads) {
-  EXPECT_EQ(additions_in({}), (Additions{kHugePages, kBlasSleeps}));
+  EXPECT_EQ(additions_in({}), (Additions{kHugePages, kBlasSleeps, kMarker}));
 }
 
 TEST(StartupEnvironment, TheUsersSettingsWin) {
   EXPECT_EQ(additions_in({{"GLIBC_TUNABLES", "glibc.malloc.arena_max=1"}}),
-            (Additions{kBlasSleeps}));
-  EXPECT_EQ(additions_in({{"QUADRA_NO_HUGE_PAGES", "1"}}), (Additions{kBlasSleeps}));
-  EXPECT_EQ(additions_in({{"OPENBLAS_THREAD_TIMEOUT", "28"}}), (Additions{kHugePages}));
+            (Additions{kBlasSleeps, kMarker}));
+  EXPECT_EQ(additions_in({{"QUADRA_NO_HUGE_PAGES", "1"}}), (Additions{kBlasSleeps, kMarker}));
+  EXPECT_EQ(additions_in({{"OPENBLAS_THREAD_TIMEOUT", "28"}}), (Additions{kHugePages, kMarker}));
+  EXPECT_TRUE(additions_in({{"GLIBC_TUNABLES", "x"}, {"OPENBLAS_THREAD_TIMEOUT", "28"}}).empty());
 }
 
 TEST(StartupEnvironment, NothingToSetAfterTheReExecution) {
