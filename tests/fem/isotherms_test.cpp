@@ -102,9 +102,12 @@ void expect_valid_isotherms(const QuadMesh& mesh, const std::vector<double>& t,
     std::set<std::pair<double, double>> seen;
     for (std::size_t i = 0; i < n; ++i) {
       const Point2 p = line.points[i];
-      if (line.closed || i + 1 < n) EXPECT_FALSE(p == line.points[(i + 1) % n]) << "zero length";
-      if (!seen.insert({p.x, p.y}).second)
+      if (line.closed || i + 1 < n) {
+        EXPECT_FALSE(p == line.points[(i + 1) % n]) << "zero length";
+      }
+      if (!seen.insert({p.x, p.y}).second) {
         EXPECT_EQ(line.edges[i].a, line.edges[i].b) << "a point inside an edge repeated";
+      }
     }
     // 2. Closed, or both ends on the boundary.
     if (!line.closed) {
@@ -142,11 +145,12 @@ void expect_valid_isotherms(const QuadMesh& mesh, const std::vector<double>& t,
   for (const auto& [q, segs] : by_quad)
     for (std::size_t i = 0; i < segs.size(); ++i)
       for (std::size_t j = i + 1; j < segs.size(); ++j)
-        if (segs[i].first != segs[j].first)
+        if (segs[i].first != segs[j].first) {
           EXPECT_FALSE(segments_meet(segs[i].second.first, segs[i].second.second,
                                      segs[j].second.first, segs[j].second.second))
               << "levels " << iso.levels[segs[i].first] << " and " << iso.levels[segs[j].first]
               << " meet in quad " << q;
+        }
 }
 
 double wavy(double x, double y) {
