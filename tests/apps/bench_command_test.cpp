@@ -25,6 +25,11 @@ const std::string kStar = QUADRA_TEST_DATA_DIR "/star5.poly.txt";
 
 std::string temp(const std::string& name) { return ::testing::TempDir() + "quadra_bench_" + name; }
 
+/// Whether a `--with-gmsh` run was refused because this quadra has no Gmsh (the CI build).
+bool built_without_gmsh(const quadra::test::RunResult& r) {
+  return r.status == 1 && r.err.find("built without Gmsh") != std::string::npos;
+}
+
 /// CSV text -> rows of column name -> cell.
 std::vector<std::map<std::string, std::string>> parse_csv(const std::string& text) {
   std::stringstream in(text);
@@ -55,7 +60,7 @@ TEST(BenchCommand, RowsForEveryMethodAgreeWithMeshcheck) {
       run_quadra("bench --polygons '" + kStar + "' --sizes 0.08 --format csv --with-gmsh -o '" +
                  out + "' --write-meshes '" + dir + "'");
   bool gmsh = true;
-  if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos) {
+  if (built_without_gmsh(r)) {
     gmsh = false;
     r = run_quadra("bench --polygons '" + kStar + "' --sizes 0.08 --format csv -o '" + out +
                    "' --write-meshes '" + dir + "'");
@@ -128,8 +133,7 @@ TEST(BenchCommand, GmshSizeIsFittedToTheTargetQuadCount) {
   const std::string base = "bench --polygons '" + kStar +
                            "' --quads 10000 --with-gmsh --methods direct,gmsh-allquad --format csv";
   const auto r = run_quadra(base);
-  if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos)
-    GTEST_SKIP() << "no Gmsh in this build";
+  if (built_without_gmsh(r)) GTEST_SKIP() << "no Gmsh in this build";
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = parse_csv(r.out);
   ASSERT_EQ(rows.size(), 2u);
@@ -167,8 +171,7 @@ TEST(BenchCommand, GmshsAnchorSettingsGiveTheAnchorsCounts) {
     size << std::setprecision(9) << c.size;
     const auto r = run_quadra("bench --polygons '" + kStar + "' --sizes " + size.str() +
                               " --with-gmsh --methods " + c.method + " --format csv");
-    if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos)
-      GTEST_SKIP() << "no Gmsh in this build";
+    if (built_without_gmsh(r)) GTEST_SKIP() << "no Gmsh in this build";
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = parse_csv(r.out);
     ASSERT_EQ(rows.size(), 1u);
@@ -184,8 +187,7 @@ TEST(BenchCommand, AGmshTimeoutWhileFittingIsTheRowsStatus) {
   const auto r = run_quadra("bench --polygons '" + kStar +
                             "' --quads 200000 --with-gmsh --methods gmsh-allquad --time-limit 0.05 "
                             "--format csv");
-  if (r.status == 1 && r.err.find("built without Gmsh") != std::string::npos)
-    GTEST_SKIP() << "no Gmsh in this build";
+  if (built_without_gmsh(r)) GTEST_SKIP() << "no Gmsh in this build";
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = parse_csv(r.out);
   ASSERT_EQ(rows.size(), 1u);
