@@ -77,6 +77,21 @@ bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j)
   return arc_turns(i, j) && arc_turns(j, i);
 }
 
+namespace {
+
+/// Sine of kSliverDeg = 1°, the end angle under which chord_is_conditioned calls a piece thin.
+constexpr double kSliverSin = 0.017452406437283512;
+
+/// Whether the angle at `at` between the rays to `along` and to `other` is under the angle
+/// whose sine is sin_max (and below 90°).
+bool sharper_than(Point2 at, Point2 along, Point2 other, double sin_max) {
+  const double ux = along.x - at.x, uy = along.y - at.y, vx = other.x - at.x, vy = other.y - at.y;
+  const double lu = std::sqrt(ux * ux + uy * uy), lv = std::sqrt(vx * vx + vy * vy);
+  return ux * vx + uy * vy > 0.0 && std::abs(ux * vy - uy * vx) < sin_max * lu * lv;
+}
+
+}  // namespace
+
 bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t j, double a) {
   const std::uint32_t n = shape.size();
   const Point2 p = shape.points[i], q = shape.points[j];
@@ -86,7 +101,16 @@ bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t
     if (passes_near(p, shape.points[k], q, clearance)) return false;
   for (const std::uint32_t k : {wrap(j + 1, n), wrap(j + n - 1, n)})
     if (passes_near(q, shape.points[k], p, clearance)) return false;
-  return true;
+  // A piece whose angles at both ends of the chord are under kSliverDeg lies inside the thin
+  // triangle of the chord and those two edges' lines: a sliver, at worst as thin as the
+  // coordinates allow (a densely sampled curve, a face side of nodes 1e-5° from flat, gave one
+  // 1e-10 across that no fill could fill).
+  const auto& pts = shape.points;
+  const bool first_sliver = sharper_than(p, pts[wrap(i + 1, n)], q, kSliverSin) &&
+                            sharper_than(q, pts[wrap(j + n - 1, n)], p, kSliverSin);
+  const bool second_sliver = sharper_than(q, pts[wrap(j + 1, n)], p, kSliverSin) &&
+                             sharper_than(p, pts[wrap(i + n - 1, n)], q, kSliverSin);
+  return !first_sliver && !second_sliver;
 }
 
 }  // namespace quadra::mesh

@@ -44,7 +44,8 @@ bool chord_is_interior(const FaceShape& shape, std::uint32_t i, std::uint32_t j)
 
 /// Floating point, for a chord that chord_is_interior accepts: it is well-conditioned
 /// (chord.hpp): the four nodes next to its ends keep chord_clearance(a, ·) from it, so neither
-/// piece is a rounding-level sliver. O(1).
+/// piece is a rounding-level sliver, and neither piece has angles under 1° at both of the
+/// chord's ends (a piece inside that thin a triangle). O(1).
 bool chord_is_conditioned(const FaceShape& shape, std::uint32_t i, std::uint32_t j, double a);
 
 }  // namespace quadra::mesh

@@ -164,6 +164,24 @@ std::optional<Point2> sharp_corner_mean(const std::vector<Point2>& ring) {
   return Point2{sum.x / double(k), sum.y / double(k)};
 }
 
+/// Bound on plan_score's mean term (1e-3 times a mean of scaled Jacobians, each at most 1 up
+/// to rounding): a plan whose worst quad is lo scores at most lo plus this.
+constexpr double kMeanTermBound = 2e-3;
+
+/// The least scaled Jacobian of the ring quads (b_i, b_i+1, p_i+1, p_i) between ring and inner,
+/// or nullopt if one is not strictly convex (exact).
+std::optional<double> ring_quads_min_jacobian(const std::vector<Point2>& ring,
+                                              const std::vector<Point2>& inner) {
+  const std::size_t n = ring.size();
+  double lo = 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    if (!strictly_convex_quad(ring[i], ring[j], inner[j], inner[i])) return std::nullopt;
+    lo = std::min(lo, scaled_jacobian(ring[i], ring[j], inner[j], inner[i]));
+  }
+  return lo;
+}
+
 }  // namespace
 
 std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring) {
@@ -249,6 +267,11 @@ FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
   std::optional<FillPlan> best;
   double best_score = -3.0;
   for (const auto& inner : variants) {
+    // The ring quads first: the inner plan's template search is most of a variant's cost, and
+    // a variant with an invalid ring quad, or one whose worst ring quad leaves its score no way
+    // above the best so far, cannot win (the same choice as assembling every variant).
+    const std::optional<double> ring_min = ring_quads_min_jacobian(ring, inner);
+    if (!ring_min || *ring_min + kMeanTermBound <= best_score) continue;
     const std::optional<FillPlan> ip = inner_plan(inner);
     if (!ip) continue;
     FillPlan plan = assemble(ring, *ip);
