@@ -164,6 +164,78 @@ std::optional<Point2> sharp_corner_mean(const std::vector<Point2>& ring) {
   return Point2{sum.x / double(k), sum.y / double(k)};
 }
 
+/// Points tried as the fan's centre, in order: the mean of the strictly convex nodes, of the
+/// sharp corners, the area centroid, the vertex mean (none is checked to be inside).
+std::vector<Point2> centre_candidates(const std::vector<Point2>& ring) {
+  const std::size_t n = ring.size();
+  Point2 corners{}, all{};
+  std::size_t k = 0;
+  double a2 = 0.0, cx = 0.0, cy = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &p = ring[i], &q = ring[(i + 1) % n];
+    all.x += p.x / double(n), all.y += p.y / double(n);
+    if (exact_orientation(ring[(i + n - 1) % n], p, q) > 0) corners.x += p.x, corners.y += p.y, ++k;
+    const double w = p.x * q.y - q.x * p.y;
+    a2 += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
+  }
+  std::vector<Point2> tries;
+  if (k > 0) tries.push_back({corners.x / double(k), corners.y / double(k)});
+  if (auto sharp = sharp_corner_mean(ring)) tries.push_back(*sharp);
+  if (a2 > 0.0) tries.push_back({cx / (3.0 * a2), cy / (3.0 * a2)});
+  tries.push_back(all);
+  return tries;
+}
+
+/// Distance from c to the nearest node of ring.
+double nearest_node(const std::vector<Point2>& ring, const Point2& c) {
+  double d = dist(ring[0], c);
+  for (const Point2& b : ring) d = std::min(d, dist(b, c));
+  return d;
+}
+
+/// The fan's centre is crowded when it is nearer a node than this share of the face's extent:
+/// the circles' inner ring (radius a share of that distance) then bunches to a point.
+constexpr double kCrowdedCentre = 1e-3;
+
+/// Largest extent (width or height) of the ring's bounding box.
+double extent(const std::vector<Point2>& ring) {
+  double x0 = ring[0].x, x1 = x0, y0 = ring[0].y, y1 = y0;
+  for (const Point2& b : ring)
+    x0 = std::min(x0, b.x), x1 = std::max(x1, b.x), y0 = std::min(y0, b.y), y1 = std::max(y1, b.y);
+  return std::max(x1 - x0, y1 - y0);
+}
+
+/// The fan's centre: first (the first strictly interior candidate) unless it is crowded
+/// (kCrowdedCentre); then the strictly interior candidate farthest from every node (a thin
+/// face's mean of convex nodes was 3e-7 from a node across a face 5e-3 long: its circles put 40
+/// nodes within 1e-9, which a float checker reads as one).
+Point2 roomy_centre(const std::vector<Point2>& ring, const Point2& first) {
+  double best_d = nearest_node(ring, first);
+  if (best_d >= kCrowdedCentre * extent(ring)) return first;
+  Point2 best = first;
+  for (const Point2& c : centre_candidates(ring)) {
+    if (!strictly_inside(ring, c)) continue;
+    if (const double d = nearest_node(ring, c); d > best_d) best = c, best_d = d;
+  }
+  return best;
+}
+
+/// An inner ring is crowded when two consecutive points are nearer than this share of the
+/// ring's shortest edge: its quads would have edges far below any of the face's (and below a
+/// float checker's tolerance where the face's edges are near it).
+constexpr double kCrowdedInner = 1e-3;
+
+/// Whether two consecutive points of inner are nearer than kCrowdedInner times ring's shortest
+/// edge.
+bool crowded(const std::vector<Point2>& ring, const std::vector<Point2>& inner) {
+  const std::size_t n = ring.size();
+  double shortest = dist(ring[0], ring[n - 1]);
+  for (std::size_t i = 0; i + 1 < n; ++i) shortest = std::min(shortest, dist(ring[i], ring[i + 1]));
+  for (std::size_t i = 0; i < n; ++i)
+    if (dist(inner[i], inner[(i + 1) % n]) < kCrowdedInner * shortest) return true;
+  return false;
+}
+
 /// Bound on plan_score's mean term (1e-3 times a mean of scaled Jacobians, each at most 1 up
 /// to rounding): a plan whose worst quad is lo scores at most lo plus this.
 constexpr double kMeanTermBound = 2e-3;
@@ -185,23 +257,7 @@ std::optional<double> ring_quads_min_jacobian(const std::vector<Point2>& ring,
 }  // namespace
 
 std::optional<Point2> strict_interior_point(const std::vector<Point2>& ring) {
-  const std::size_t n = ring.size();
-  Point2 corners{}, all{};
-  std::size_t k = 0;
-  double a2 = 0.0, cx = 0.0, cy = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2 &p = ring[i], &q = ring[(i + 1) % n];
-    all.x += p.x / double(n), all.y += p.y / double(n);
-    if (exact_orientation(ring[(i + n - 1) % n], p, q) > 0) corners.x += p.x, corners.y += p.y, ++k;
-    const double w = p.x * q.y - q.x * p.y;
-    a2 += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
-  }
-  std::vector<Point2> tries;
-  if (k > 0) tries.push_back({corners.x / double(k), corners.y / double(k)});
-  if (auto sharp = sharp_corner_mean(ring)) tries.push_back(*sharp);
-  if (a2 > 0.0) tries.push_back({cx / (3.0 * a2), cy / (3.0 * a2)});
-  tries.push_back(all);
-  for (const Point2& c : tries)
+  for (const Point2& c : centre_candidates(ring))
     if (strictly_inside(ring, c)) return c;
   return std::nullopt;
 }
@@ -245,40 +301,60 @@ std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
   return best;
 }
 
-FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
-  const std::optional<Point2> c = strict_interior_point(ring);
-  if (!c) throw std::logic_error("ring fallback: no strictly interior point found");
-  double dmin = dist(ring[0], *c);
-  for (const Point2& b : ring) dmin = std::min(dmin, dist(b, *c));
+namespace {
+
+/// The best valid ring-and-ladder plan about the centre c (strictly inside), if any.
+std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2& centre) {
+  const double dmin = nearest_node(ring, centre);
   std::vector<std::vector<Point2>> variants;
   for (double rho : {0.5, 0.35, 0.7})  // circles first: valid by construction
     variants.push_back(
-        inner_ring(ring, *c, [&](std::size_t i) { return rho * dmin / dist(ring[i], *c); }));
+        inner_ring(ring, centre, [&](std::size_t i) { return rho * dmin / dist(ring[i], centre); }));
   for (double t : {0.5, 0.65})  // scaled copies: better shaped, checked exactly
-    variants.push_back(inner_ring(ring, *c, [&](std::size_t) { return t; }));
+    variants.push_back(inner_ring(ring, centre, [&](std::size_t) { return t; }));
   // Scaled copies with the flat nodes pushed out: a copy of a flat node is flat in the copy
   // (the inner quad would have a 180° corner); nearer its node it is a strict corner. This
   // fills thin faces where the circles, sized by the nearest node, leave the face.
   const std::vector<bool> flat = flat_nodes(ring);
   for (double t : {0.5, 0.65})
     variants.push_back(inner_ring(
-        ring, *c, [&](std::size_t i) { return flat[i] ? t + kFlatPush * (1.0 - t) : t; }));
-  for (double t : {0.5, 0.65}) variants.push_back(bulged_copy(ring, *c, t, flat));
-  std::optional<FillPlan> best;
-  double best_score = -3.0;
-  for (const auto& inner : variants) {
-    // The ring quads first: the inner plan's template search is most of a variant's cost, and
-    // a variant with an invalid ring quad, or one whose worst ring quad leaves its score no way
-    // above the best so far, cannot win (the same choice as assembling every variant).
-    const std::optional<double> ring_min = ring_quads_min_jacobian(ring, inner);
-    if (!ring_min || *ring_min + kMeanTermBound <= best_score) continue;
-    const std::optional<FillPlan> ip = inner_plan(inner);
-    if (!ip) continue;
-    FillPlan plan = assemble(ring, *ip);
-    if (!plan_is_valid(plan)) continue;
-    const double score = plan_score(plan);
-    if (score > best_score) best_score = score, best = std::move(plan);
-  }
+        ring, centre, [&](std::size_t i) { return flat[i] ? t + kFlatPush * (1.0 - t) : t; }));
+  for (double t : {0.5, 0.65}) variants.push_back(bulged_copy(ring, centre, t, flat));
+  // The best valid plan of the variants that are (or are not) crowded; a crowded one is taken
+  // only when no other is valid.
+  auto best_of = [&](bool take_crowded) {
+    std::optional<FillPlan> best;
+    double best_score = -3.0;
+    for (const auto& inner : variants) {
+      if (crowded(ring, inner) != take_crowded) continue;
+      // The ring quads first: the inner plan's template search is most of a variant's cost,
+      // and a variant with an invalid ring quad, or one whose worst ring quad leaves its score
+      // no way above the best so far, cannot win (the same choice as assembling every variant).
+      const std::optional<double> ring_min = ring_quads_min_jacobian(ring, inner);
+      if (!ring_min || *ring_min + kMeanTermBound <= best_score) continue;
+      const std::optional<FillPlan> ip = inner_plan(inner);
+      if (!ip) continue;
+      FillPlan plan = assemble(ring, *ip);
+      if (!plan_is_valid(plan)) continue;
+      const double score = plan_score(plan);
+      if (score > best_score) best_score = score, best = std::move(plan);
+    }
+    return best;
+  };
+  std::optional<FillPlan> best = best_of(false);
+  if (!best) best = best_of(true);
+  return best;
+}
+
+}  // namespace
+
+FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
+  const std::optional<Point2> first = strict_interior_point(ring);
+  if (!first) throw std::logic_error("ring fallback: no strictly interior point found");
+  const Point2 c = roomy_centre(ring, *first);
+  std::optional<FillPlan> best = plan_about(ring, c);
+  // A face a few ulps across may fill about the first point only (MeshFuzzRegression).
+  if (!best && c != *first) best = plan_about(ring, *first);
   if (!best) throw std::logic_error("ring fallback: no variant passed the exact convexity check");
   return *best;
 }

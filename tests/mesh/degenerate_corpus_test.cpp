@@ -263,6 +263,16 @@ TEST(DegenerateCorpus, EveryFileMeshedOrRefused) {
   EXPECT_GE(meshed, 40);
 }
 
+/// A densely sampled smooth curve (300 vertices per element length, each within 1e-5° of flat)
+/// at the size where the splitter's cheapest diagonal ran between two nodes of one side and cut
+/// off a sliver 1e-10 across that the fill could not fill (an internal error), and at sizes
+/// around it.
+TEST(DegenerateCorpus, DenselySampledCurveGetsNoSliverFaces) {
+  const std::string name = "dense_smooth_curve.poly.txt";
+  const std::vector<double> sizes = {0.05630275304103699, 0.04, 0.07, 0.1};
+  EXPECT_EQ(run_input(name, geometry::read_polygon(kCorpus + name), {0, 0}, sizes), 4);
+}
+
 /// Smallest and largest size a the mesher takes, and the sizes it refuses with their messages.
 TEST(DegenerateCorpus, SizesAtTheLimits) {
   const geometry::Polygon p =
