@@ -143,13 +143,16 @@ class Decomposer {
 
   [[nodiscard]] static bool axis_parallel(Point2 p, Point2 q) { return p.x == q.x || p.y == q.y; }
 
-  /// Stations (node coordinates) in (min, max] of the axis-parallel segment p q.
+  /// Pieces of the axis-parallel segment p q cut at the stations (node coordinates) strictly
+  /// between its ends: one more than those stations, whether or not the ends are stations (a
+  /// ray's Steiner target is not: counting the stations in (min, max] then gave one piece fewer
+  /// than grid_nodes makes, and an odd face, on an L-shaped hall with a column at a = 0.58).
   [[nodiscard]] std::uint32_t grid_count(Point2 p, Point2 q) const {
     const bool vertical = p.x == q.x;
     const std::vector<double>& st = vertical ? gy_ : gx_;
     const double u = vertical ? p.y : p.x, w = vertical ? q.y : q.x;
-    return std::uint32_t(std::upper_bound(st.begin(), st.end(), std::max(u, w)) -
-                         std::upper_bound(st.begin(), st.end(), std::min(u, w)));
+    return 1 + std::uint32_t(std::lower_bound(st.begin(), st.end(), std::max(u, w)) -
+                             std::upper_bound(st.begin(), st.end(), std::min(u, w)));
   }
 
   /// The stations strictly between p and q (axis-parallel), in order from p, as chord nodes.

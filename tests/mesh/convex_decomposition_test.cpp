@@ -103,9 +103,12 @@ std::uint32_t check_decomposition(Dcel& d, double polygon_area, double a, const 
   return faces;
 }
 
-/// Subdivides, decomposes and checks; returns seconds spent in decompose_convex.
-double run(const Polygon& poly, double a, const std::string& what, std::uint32_t* faces = nullptr) {
-  Dcel d = make_boundary_dcel(poly, subdivide_boundary(poly, a));
+/// Subdivides (as subdivide_boundary, or with planned = true as the mesher does: plan_boundary,
+/// stations on an orthogonal polygon), decomposes and checks; returns seconds spent in
+/// decompose_convex.
+double run(const Polygon& poly, double a, const std::string& what, std::uint32_t* faces = nullptr,
+           bool planned = false) {
+  Dcel d = make_boundary_dcel(poly, planned ? plan_boundary(poly, a) : subdivide_boundary(poly, a));
   MeshOptions opt;
   opt.size = a;
   const auto t0 = std::chrono::steady_clock::now();
@@ -173,6 +176,22 @@ TEST(DecomposeConvex, SquareWithTwoHoles) {
     run(p, a, "two holes a=" + std::to_string(a), &faces);
     EXPECT_GE(faces, 2u);  // each hole needs at least its bridges plus a cut
   }
+}
+
+TEST(DecomposeConvex, GridRaysToTargetsOffTheStationsKeepEveryFaceEven) {
+  // Integer floor plans with columns (a robustness campaign's finding: 28 of 280 random plans
+  // failed): an axis-parallel ray from a column's corner to a Steiner target between stations
+  // was counted one piece short of the pieces put on it, and left an odd face (exit 3 in fill).
+  const Polygon hall{ring({{0, 0}, {100, 0}, {100, 40}, {75, 40}, {75, 80}, {0, 80}}),
+                     {ring({{55, 25}, {55, 26}, {56, 26}, {56, 25}})}};
+  for (double a : {0.58, 0.6, 1.0, 2.0})
+    run(hall, a, "hall with a column a=" + std::to_string(a), nullptr, true);
+  const Polygon plan{
+      ring({{0, 0}, {80, 0}, {80, 50}, {0, 50}}),
+      {ring({{14, 17}, {14, 20}, {17, 20}, {17, 17}}), ring({{3, 4}, {3, 6}, {5, 6}, {5, 4}}),
+       ring({{11, 30}, {11, 33}, {14, 33}, {14, 30}}), ring({{6, 17}, {6, 18}, {7, 18}, {7, 17}})}};
+  for (double a : {1.0, 0.7, 1.3})
+    run(plan, a, "plan with four columns a=" + std::to_string(a), nullptr, true);
 }
 
 TEST(DecomposeConvex, LShapeOneChordFromTheReflexCorner) {
