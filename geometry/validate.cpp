@@ -208,7 +208,7 @@ void check_ring_shape(const Context& ctx, const KeptRing& ring, std::size_t r) {
   const std::size_t distinct =
       static_cast<std::size_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
   if (distinct < 3) {
-    ctx.fail(ctx.at() + ring_label(r) + " has fewer than 3 distinct vertices (" +
+    ctx.fail(ctx.at(r, 0) + ring_label(r) + " has fewer than 3 distinct vertices (" +
              std::to_string(distinct) + ")");
   }
   bool all_collinear = true;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -238,6 +239,12 @@ class Decomposer {
     d_.traverse_face(f, [&](HalfedgeId h) { cycle_[h.idx()] = 0; });
     for (std::size_t i = 0; i < holes.size(); ++i)
       for_cycle(holes[i], [&](HalfedgeId h) { cycle_[h.idx()] = std::uint32_t(i + 1); });
+    // Bridges end on the joined cycle only: its nodes get their own index, so that a corner of
+    // a hole of many nodes finds joined nodes among its nearest without first passing every
+    // node of its own hole (a 1e4-node hole took 13 s of k-nearest queries, quadratic).
+    joined_ = std::make_unique<NodeIndex>();
+    d_.traverse_face(f,
+                     [&](HalfedgeId h) { joined_->insert(d_.origin(h), d_.point(d_.origin(h))); });
     std::vector<std::size_t> pending(holes.size());
     for (std::size_t i = 0; i < holes.size(); ++i) pending[i] = i;
     while (!pending.empty()) {
@@ -248,6 +255,7 @@ class Decomposer {
         fail(d_.origin(holes[left.front()]), "no hole can be joined to the outer cycle");
       pending = std::move(left);
     }
+    joined_.reset();
   }
 
   template <class Fn>
@@ -270,14 +278,14 @@ class Decomposer {
       for (std::uint32_t k = kNearest; !best.found(); k *= 2) {
         for (HalfedgeId c : corners) {
           const Corner cv = corner_of(d_, c);
-          for (NodeId u : nodes_.nearest(cv.at, k)) {
+          for (NodeId u : joined_->nearest(cv.at, k)) {
             d_.for_each_outgoing(u, [&](HalfedgeId g) {
               if (d_.face_of(g) != f || cycle_[g.idx()] != 0) return;
               if (evaluate_bridge(c, cv, g, best)) best_from = c;
             });
           }
         }
-        if (k >= nodes_.size()) break;
+        if (k >= joined_->size()) break;
       }
       if (best.found()) break;
     }
@@ -288,10 +296,15 @@ class Decomposer {
     const HalfedgeId e = d_.connect_hole(f, best.target, h);
     subdivide_new_chord(e, best.m);
     grow();
-    for (HalfedgeId x : hole_edges) cycle_[x.idx()] = 0;
+    for (HalfedgeId x : hole_edges) {
+      cycle_[x.idx()] = 0;
+      joined_->insert(d_.origin(x), d_.point(d_.origin(x)));
+    }
     HalfedgeId x = e;
-    for (std::uint32_t k = 0; k < best.m; ++k, x = d_.next(x))
+    for (std::uint32_t k = 0; k < best.m; ++k, x = d_.next(x)) {
       cycle_[x.idx()] = cycle_[d_.twin(x).idx()] = 0;
+      if (k > 0) joined_->insert(d_.origin(x), d_.point(d_.origin(x)));
+    }
     index_chord(e, best.m);
     return true;
   }
@@ -654,6 +667,7 @@ class Decomposer {
   Attribute<HalfedgeId, std::uint32_t> line_;
   EdgeIndex edges_;
   NodeIndex nodes_;
+  std::unique_ptr<NodeIndex> joined_;  ///< hole phase: the nodes of the joined cycle
   double diag_ = 0.0;
   double clearance_ = 0.0;            ///< strict mode: least distance of a chord from other edges
   bool strict_ = true;                ///< only well-conditioned chords (chord.hpp)

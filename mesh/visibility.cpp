@@ -186,6 +186,8 @@ NodeIndex::NodeIndex(const Dcel& dcel) : impl_(std::make_unique<Impl>()) {
   impl_->tree = decltype(impl_->tree)(values.begin(), values.end());
 }
 
+NodeIndex::NodeIndex() : impl_(std::make_unique<Impl>()) {}
+
 NodeIndex::~NodeIndex() = default;
 
 void NodeIndex::insert(NodeId n, Point2 p) { impl_->tree.insert({BPoint(p.x, p.y), n.idx()}); }

@@ -74,6 +74,8 @@ class NodeIndex {
  public:
   /// Indexes every live node of dcel.
   explicit NodeIndex(const Dcel& dcel);
+  /// An empty index (nodes come by insert).
+  NodeIndex();
   ~NodeIndex();
   NodeIndex(const NodeIndex&) = delete;
   NodeIndex& operator=(const NodeIndex&) = delete;

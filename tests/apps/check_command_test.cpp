@@ -70,7 +70,7 @@ TEST(CheckCommand, GoodFilesExitZero) {
 TEST(CheckCommand, BadFilesExitOneWithMessage) {
   const std::pair<const char*, const char*> cases[] = {
       {"bad/empty.poly.txt", ": empty polygon: no ring and no vertex found"},
-      {"bad/two_vertices.poly.txt", ": ring 0 (outer) has fewer than 3 distinct vertices (2)"},
+      {"bad/two_vertices.poly.txt", ":1: ring 0 (outer) has fewer than 3 distinct vertices (2)"},
       {"bad/nan.poly.txt", ":3: non-finite coordinate: ring 0 (outer) vertex 2 is (nan, 1)"},
       {"bad/inf.poly.txt", ":3: non-finite coordinate: ring 0 (outer) vertex 2 is (1, inf)"},
       {"bad/not_a_number.poly.txt", ":3: 'abc' is not a number"},

@@ -48,6 +48,21 @@ TEST(PolyTxtReader, TokenThatIsNotANumber) {
   EXPECT_EQ(error_of("0 0\n1e999 0\n"), "t.poly.txt:2: '1e999' is out of the range of a double");
 }
 
+TEST(PolyTxtReader, ControlBytesInATokenAreShownEscaped) {
+  // A NUL byte cut the message short where it was printed ("t.poly.txt:1: '").
+  EXPECT_EQ(error_of(std::string("0 0\n1 \0\x01z\n", 10)),
+            "t.poly.txt:2: '\\x00\\x01z' is not a number");
+  EXPECT_EQ(error_of("0 " + std::string(50, '9') + "x\n"),
+            "t.poly.txt:1: '" + std::string(40, '9') + "...' is not a number");
+}
+
+TEST(PolyTxtReader, ACommentOnlyLineEndsTheRingAsABlankLineDoes) {
+  // As meshcheck.py reads it: the line is blank once its comment is removed.
+  const auto poly = read("0 0\n1 0\n# between\n1 1\n0 1\n2 2\n");
+  ASSERT_EQ(poly.rings.size(), 2u);
+  EXPECT_EQ(poly.rings[1].lines[0], 4u);
+}
+
 TEST(PolyTxtReader, WrongNumberOfCoordinates) {
   EXPECT_EQ(error_of("0 0\n1\n"), "t.poly.txt:2: expected 2 coordinates 'x y', found 1");
   EXPECT_EQ(error_of("0 0 0\n"), "t.poly.txt:1: expected 2 coordinates 'x y', found 3");

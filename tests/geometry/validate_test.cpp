@@ -56,8 +56,9 @@ TEST(Validate, EmptyFile) {
 }
 
 TEST(Validate, FewerThanThreeDistinctVertices) {
-  EXPECT_EQ(error_of(kBad + "two_vertices.poly.txt"),
-            kBad + "two_vertices.poly.txt: ring 0 (outer) has fewer than 3 distinct vertices (2)");
+  EXPECT_EQ(
+      error_of(kBad + "two_vertices.poly.txt"),
+      kBad + "two_vertices.poly.txt:1: ring 0 (outer) has fewer than 3 distinct vertices (2)");
   EXPECT_EQ(error_of(raw_of({{{1, 1}, {1, 1}, {1, 1}}})),
             "mem: ring 0 (outer) has fewer than 3 distinct vertices (1)");
 }
