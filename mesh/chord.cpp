@@ -75,7 +75,7 @@ bool passes_near(Point2 at, Point2 e, Point2 q, double clearance) {
 }
 
 double chord_clearance(double a, double magnitude) {
-  return std::max(1e-9 * a, 256.0 * geometry::ulp(magnitude));
+  return std::max(1e-6 * a, 256.0 * geometry::ulp(magnitude));
 }
 
 }  // namespace quadra::mesh

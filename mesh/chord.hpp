@@ -68,7 +68,9 @@ FaceId add_chord_through(Dcel& dcel, FaceId f, HalfedgeId ei, HalfedgeId ej,
 [[nodiscard]] bool passes_near(Point2 at, Point2 e, Point2 q, double clearance);
 
 /// Least distance of a well-conditioned chord from nodes and edges it does not end on:
-/// max(1e-9 · a, 256 ulps of `magnitude`), magnitude the largest |coordinate| near the chord.
+/// max(1e-6 · a, 256 ulps of `magnitude`), magnitude the largest |coordinate| near the chord.
+/// (1e-9 · a let a chord pass 4.5e-11 from an input vertex, where a later ray put a node that a
+/// float checker, at 1e-9 of the diagonal, read as the vertex itself.)
 [[nodiscard]] double chord_clearance(double a, double magnitude);
 
 /// Number of half-edges from ei (inclusive) to ej (exclusive) along their common cycle.
