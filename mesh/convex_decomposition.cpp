@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -242,20 +241,18 @@ class Decomposer {
     // Bridges end on the joined cycle only: its nodes get their own index, so that a corner of
     // a hole of many nodes finds joined nodes among its nearest without first passing every
     // node of its own hole (a 1e4-node hole took 13 s of k-nearest queries, quadratic).
-    joined_ = std::make_unique<NodeIndex>();
-    d_.traverse_face(f,
-                     [&](HalfedgeId h) { joined_->insert(d_.origin(h), d_.point(d_.origin(h))); });
+    NodeIndex joined;
+    d_.traverse_face(f, [&](HalfedgeId h) { joined.insert(d_.origin(h), d_.point(d_.origin(h))); });
     std::vector<std::size_t> pending(holes.size());
     for (std::size_t i = 0; i < holes.size(); ++i) pending[i] = i;
     while (!pending.empty()) {
       std::vector<std::size_t> left;
       for (std::size_t i : pending)
-        if (!bridge_hole(f, holes[i])) left.push_back(i);
+        if (!bridge_hole(f, holes[i], joined)) left.push_back(i);
       if (left.size() == pending.size())
         fail(d_.origin(holes[left.front()]), "no hole can be joined to the outer cycle");
       pending = std::move(left);
     }
-    joined_.reset();
   }
 
   template <class Fn>
@@ -267,8 +264,9 @@ class Decomposer {
     } while (h != start);
   }
 
-  /// Joins the hole cycle through `hole` to the joined cycle by the cheapest valid bridge.
-  bool bridge_hole(FaceId f, HalfedgeId hole) {
+  /// Joins the hole cycle through `hole` to the joined cycle (its nodes indexed in `joined`,
+  /// which gains the hole's and the bridge's) by the cheapest valid bridge.
+  bool bridge_hole(FaceId f, HalfedgeId hole, NodeIndex& joined) {
     std::vector<HalfedgeId> corners;
     for_cycle(hole, [&](HalfedgeId h) { corners.push_back(h); });
     Candidate best;
@@ -278,14 +276,14 @@ class Decomposer {
       for (std::uint32_t k = kNearest; !best.found(); k *= 2) {
         for (HalfedgeId c : corners) {
           const Corner cv = corner_of(d_, c);
-          for (NodeId u : joined_->nearest(cv.at, k)) {
+          for (NodeId u : joined.nearest(cv.at, k)) {
             d_.for_each_outgoing(u, [&](HalfedgeId g) {
               if (d_.face_of(g) != f || cycle_[g.idx()] != 0) return;
               if (evaluate_bridge(c, cv, g, best)) best_from = c;
             });
           }
         }
-        if (k >= joined_->size()) break;
+        if (k >= joined.size()) break;
       }
       if (best.found()) break;
     }
@@ -298,12 +296,12 @@ class Decomposer {
     grow();
     for (HalfedgeId x : hole_edges) {
       cycle_[x.idx()] = 0;
-      joined_->insert(d_.origin(x), d_.point(d_.origin(x)));
+      joined.insert(d_.origin(x), d_.point(d_.origin(x)));
     }
     HalfedgeId x = e;
     for (std::uint32_t k = 0; k < best.m; ++k, x = d_.next(x)) {
       cycle_[x.idx()] = cycle_[d_.twin(x).idx()] = 0;
-      if (k > 0) joined_->insert(d_.origin(x), d_.point(d_.origin(x)));
+      if (k > 0) joined.insert(d_.origin(x), d_.point(d_.origin(x)));
     }
     index_chord(e, best.m);
     return true;
@@ -667,7 +665,6 @@ class Decomposer {
   Attribute<HalfedgeId, std::uint32_t> line_;
   EdgeIndex edges_;
   NodeIndex nodes_;
-  std::unique_ptr<NodeIndex> joined_;  ///< hole phase: the nodes of the joined cycle
   double diag_ = 0.0;
   double clearance_ = 0.0;            ///< strict mode: least distance of a chord from other edges
   bool strict_ = true;                ///< only well-conditioned chords (chord.hpp)

@@ -225,14 +225,19 @@ Point2 roomy_centre(const std::vector<Point2>& ring, const Point2& first) {
 /// float checker's tolerance where the face's edges are near it).
 constexpr double kCrowdedInner = 1e-3;
 
-/// Whether two consecutive points of inner are nearer than kCrowdedInner times ring's shortest
-/// edge.
-bool crowded(const std::vector<Point2>& ring, const std::vector<Point2>& inner) {
-  const std::size_t n = ring.size();
-  double shortest = dist(ring[0], ring[n - 1]);
-  for (std::size_t i = 0; i + 1 < n; ++i) shortest = std::min(shortest, dist(ring[i], ring[i + 1]));
-  for (std::size_t i = 0; i < n; ++i)
-    if (dist(inner[i], inner[(i + 1) % n]) < kCrowdedInner * shortest) return true;
+/// Length of ring's shortest edge.
+double shortest_edge(const std::vector<Point2>& ring) {
+  double shortest = dist(ring[0], ring.back());
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i)
+    shortest = std::min(shortest, dist(ring[i], ring[i + 1]));
+  return shortest;
+}
+
+/// Whether two consecutive points of inner are nearer than kCrowdedInner times `shortest`, the
+/// face's shortest edge.
+bool crowded(const std::vector<Point2>& inner, double shortest) {
+  for (std::size_t i = 0; i < inner.size(); ++i)
+    if (dist(inner[i], inner[(i + 1) % inner.size()]) < kCrowdedInner * shortest) return true;
   return false;
 }
 
@@ -308,8 +313,8 @@ std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2
   const double dmin = nearest_node(ring, centre);
   std::vector<std::vector<Point2>> variants;
   for (double rho : {0.5, 0.35, 0.7})  // circles first: valid by construction
-    variants.push_back(
-        inner_ring(ring, centre, [&](std::size_t i) { return rho * dmin / dist(ring[i], centre); }));
+    variants.push_back(inner_ring(
+        ring, centre, [&](std::size_t i) { return rho * dmin / dist(ring[i], centre); }));
   for (double t : {0.5, 0.65})  // scaled copies: better shaped, checked exactly
     variants.push_back(inner_ring(ring, centre, [&](std::size_t) { return t; }));
   // Scaled copies with the flat nodes pushed out: a copy of a flat node is flat in the copy
@@ -322,11 +327,15 @@ std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2
   for (double t : {0.5, 0.65}) variants.push_back(bulged_copy(ring, centre, t, flat));
   // The best valid plan of the variants that are (or are not) crowded; a crowded one is taken
   // only when no other is valid.
+  const double shortest = shortest_edge(ring);
+  std::vector<bool> is_crowded;
+  for (const auto& inner : variants) is_crowded.push_back(crowded(inner, shortest));
   auto best_of = [&](bool take_crowded) {
     std::optional<FillPlan> best;
     double best_score = -3.0;
-    for (const auto& inner : variants) {
-      if (crowded(ring, inner) != take_crowded) continue;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      if (is_crowded[v] != take_crowded) continue;
+      const std::vector<Point2>& inner = variants[v];
       // The ring quads first: the inner plan's template search is most of a variant's cost,
       // and a variant with an invalid ring quad, or one whose worst ring quad leaves its score
       // no way above the best so far, cannot win (the same choice as assembling every variant).
