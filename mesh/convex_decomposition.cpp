@@ -538,7 +538,11 @@ class Decomposer {
       return;
     }
     const double clamped = std::clamp(s, kRayClamp, 1.0 - kRayClamp);
-    if (!evaluate_ray_target(c, cv, e, clamped, best) && clamped != s)
+    // The clamped target may be invalid, or, where the hit edge starts next to the corner (a
+    // narrow slot), so close to its line that the chord leaves an angle under 1°: then the hit
+    // itself (tests/data/degenerate/dense_smooth_curve.poly.txt at a = 0.0563).
+    const bool valid = evaluate_ray_target(c, cv, e, clamped, best);
+    if (clamped != s && (!valid || best.cost >= opt_.weights.angle * kSliverTier))
       evaluate_ray_target(c, cv, e, s, best);
   }
 

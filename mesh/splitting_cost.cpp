@@ -16,6 +16,11 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 /// (spiral at 1e5 quads: min scaled Jacobian 0.08, with the tier 0.72; docs/algorithms.md §2).
 constexpr double kSharpAngle = 30.0;
 constexpr double kSharpTier = 1000.0;
+/// A chord that leaves a corner under kSliverAngle degrees adds kSliverTier more: among chords
+/// that all leave sharp corners, one under 1° is the last resort. A ray that met a chord at
+/// 0.0066° cut off a needle 4.5e-7 wide, which no fill can give quads a float checker reads as
+/// distinct (tests/data/degenerate/dense_smooth_curve.poly.txt at a = 0.0563).
+constexpr double kSliverAngle = 1.0;
 
 /// Counter-clockwise angle from direction u to direction w, in degrees, in [0, 360).
 double ccw_angle_deg(double ux, double uy, double wx, double wy) {
@@ -50,7 +55,9 @@ double angle_term(const Corner& ci, const Corner& cj) {
 }
 
 double angle_term_of_smallest(double smallest_deg) {
-  const double tier = smallest_deg < kSharpAngle ? kSharpTier : 0.0;
+  const double tier = smallest_deg < kSliverAngle  ? kSharpTier + kSliverTier
+                      : smallest_deg < kSharpAngle ? kSharpTier
+                                                   : 0.0;
   return std::clamp((90.0 - smallest_deg) / 90.0, 0.0, 1.0) + tier;
 }
 

@@ -30,9 +30,14 @@ struct SplitAngles {
 };
 [[nodiscard]] SplitAngles split_angles_deg(const Corner& c, Point2 q);
 
+/// φ's tier for a chord leaving an angle under 1° (kSliverAngle): a cost at least this is a last
+/// resort, as thin as a sliver.
+inline constexpr double kSliverTier = 1e6;
+
 /// φ: (90° − smallest of the four angles the chord ci.at–cj.at makes with the edges incident at
 /// both ends)₊ / 90° ∈ [0, 1], plus 1000 when that angle is under 30° (such a chord loses to
-/// every chord without one). Inputs: the corners at both chord ends.
+/// every chord without one) and kSliverTier more under 1°. Inputs: the corners at both chord
+/// ends.
 [[nodiscard]] double angle_term(const Corner& ci, const Corner& cj);
 
 /// φ from the smallest of those four angles (degrees): what angle_term returns for it.

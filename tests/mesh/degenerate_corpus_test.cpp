@@ -266,16 +266,14 @@ TEST(DegenerateCorpus, EveryFileMeshedOrRefused) {
 /// A densely sampled smooth curve (300 vertices per element length, each within 1e-5° of flat)
 /// at the size where the splitter's cheapest diagonal ran between two nodes of one side and cut
 /// off a sliver 1e-10 across that the fill could not fill (an internal error), and at sizes
-/// around it.
+/// around it. At a = 0.0563 and 0.0113 the chords of the decomposition met earlier chords at
+/// under 1° and cut off needles 4.5e-7 wide whose fills meshcheck read as inverted quads and
+/// nodes in one place; such chords are now the last resort (kSliverTier), and a ray's hit is
+/// tried where its clamped target is that thin.
 TEST(DegenerateCorpus, DenselySampledCurveGetsNoSliverFaces) {
   const std::string name = "dense_smooth_curve.poly.txt";
   const auto raw = geometry::read_polygon(kCorpus + name);
-  EXPECT_EQ(run_input(name, raw, {0, 0}, {0.04, 0.07, 0.1}), 3);
-  // At the size of the sliver the exact guarantees hold; meshcheck still finds two places
-  // where nodes are within its tolerance (docs/robustness.md, "Campaign of 2026-12-22").
-  const Outcome o =
-      mesh_and_check(geometry::validate(raw).polygon, 0.05630275304103699, name, false, {0, 0});
-  EXPECT_EQ(o.kind, Outcome::meshed) << o.text;
+  EXPECT_EQ(run_input(name, raw, {0, 0}, {0.0113, 0.04, 0.05630275304103699, 0.07, 0.1}), 5);
 }
 
 /// Two inputs of the robustness campaign of 2026-12-22 at the sizes where they failed: a needle
