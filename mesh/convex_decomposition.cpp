@@ -41,6 +41,12 @@ constexpr double kRayClamp = 0.25;
 /// Grid mode (orthogonal boundary on stations, see plan_boundary): cost penalty of a chord that
 /// is not axis-parallel, so one is taken only where no axis-parallel chord is valid.
 constexpr double kOffAxisPenalty = 4.0;
+/// A reflex corner whose shorter edge is under this share of a is dense: its chord is graded
+/// (graded_points), so that the next reflex corner of the run finds a sub-node near it.
+constexpr double kDenseShare = 0.25;
+/// Growth of a graded chord's pieces from its dense end (1.5 did better on fractal coasts at
+/// 1e3 quads, but cost norway's mean at 1e4 0.002 more: docs/algorithms.md §2).
+constexpr double kGradeRatio = 2.0;
 
 double cross(Point2 p, Point2 q) { return p.x * q.y - p.y * q.x; }
 
@@ -400,7 +406,45 @@ class Decomposer {
       fail(d_.origin(c), os.str());
     }
     const HalfedgeId g = best.ray ? split_for_ray(best) : best.target;
-    commit_chord(c, g, best.m);
+    commit_chord(c, g, best.m, graded_points(c, g, best.m));
+  }
+
+  /// Sub-nodes (from origin(c) to origin(g)) of a chord graded from a corner whose edges are
+  /// much shorter than a: pieces of the corner's shortest edge growing by kGradeRatio up to a,
+  /// the rest even, the count of m's parity; empty where c is not dense or a piece fails the
+  /// checks pieces_valid makes of the even ones (the chord then gets m even pieces).
+  [[nodiscard]] std::vector<Point2> graded_points(HalfedgeId c, HalfedgeId g,
+                                                  std::uint32_t m) const {
+    if (grid_) return {};
+    const Corner cv = corner_of(d_, c), cu = corner_of(d_, g);
+    const double h = std::min(dist(cv.prev, cv.at), dist(cv.at, cv.next));
+    const double len = dist(cv.at, cu.at);
+    if (!(h < kDenseShare * a_) || !(len > 4.0 * h)) return {};
+    std::vector<double> pieces;
+    double done = 0.0;
+    for (double size = h; size < a_ && done + 2.0 * size < len; size *= kGradeRatio)
+      pieces.push_back(size), done += size;
+    const double rest = len - done;
+    std::uint32_t even = std::max<std::uint32_t>(1, std::uint32_t(std::lround(rest / a_)));
+    if ((pieces.size() + even) % 2 != m % 2) ++even;
+    for (std::uint32_t k = 0; k < even; ++k) pieces.push_back(rest / double(even));
+    std::vector<Point2> points;
+    double at = 0.0;
+    for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
+      at += pieces[k];
+      points.push_back(lerp(cv.at, cu.at, at / len));
+    }
+    if (points.empty()) return {};
+    if (!splits_at_most_180(cv, points.front()) || !in_open_wedge(cu, points.back())) return {};
+    Point2 from = cv.at;
+    for (std::size_t k = 0; k <= points.size(); ++k) {
+      const Point2 to = k < points.size() ? points[k] : cu.at;
+      if (!edges_.segment_clear(from, to, k == 0 ? d_.origin(c) : NodeId{},
+                                k == points.size() ? d_.origin(g) : NodeId{}))
+        return {};
+      from = to;
+    }
+    return points;
   }
 
   /// The cheapest chord for reflex corner c under the current conditioning mode.
@@ -605,7 +649,8 @@ class Decomposer {
 
   /// Adds the chord c -> g with m pieces; the smaller side becomes the new face, so the
   /// relabelling inside split_face and the area update cost O(smaller side).
-  void commit_chord(HalfedgeId c, HalfedgeId g, std::uint32_t m) {
+  void commit_chord(HalfedgeId c, HalfedgeId g, std::uint32_t m, std::vector<Point2> graded = {}) {
+    if (!graded.empty()) m = std::uint32_t(graded.size() + 1);
     const FaceId f = d_.face_of(c);
     bool side2_smaller = false;  // side 1 = c … prev(g), side 2 = g … prev(c)
     for (HalfedgeId x = c, y = g;;) {
@@ -620,7 +665,9 @@ class Decomposer {
     const HalfedgeId ei = side2_smaller ? c : g, ej = side2_smaller ? g : c;
     const std::uint8_t Li = parity_[ei.idx()], Lj = parity_[ej.idx()];
     const Point2 pi = d_.point(d_.origin(ei)), pj = d_.point(d_.origin(ej));
-    const FaceId nf = grid_ && axis_parallel(pi, pj) && grid_count(pi, pj) == m
+    if (!graded.empty() && ei != c) std::reverse(graded.begin(), graded.end());
+    const FaceId nf = !graded.empty() ? add_chord_through(d_, f, ei, ej, graded)
+                      : grid_ && axis_parallel(pi, pj) && grid_count(pi, pj) == m
                           ? add_chord_through(d_, f, ei, ej, grid_nodes(pi, pj))
                           : add_chord(d_, f, ei, ej, m);
     grow();

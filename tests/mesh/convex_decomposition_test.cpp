@@ -5,6 +5,7 @@
 
 #include "mesh/ring_support.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -192,6 +193,44 @@ TEST(DecomposeConvex, GridRaysToTargetsOffTheStationsKeepEveryFaceEven) {
        ring({{11, 30}, {11, 33}, {14, 33}, {14, 30}}), ring({{6, 17}, {6, 18}, {7, 18}, {7, 17}})}};
   for (double a : {1.0, 0.7, 1.3})
     run(plan, a, "plan with four columns a=" + std::to_string(a), nullptr, true);
+}
+
+/// A square whose bottom side is an arc of 200 vertices bulging inwards (every one reflex, 0.005
+/// apart) at a = 0.1: the chords from those reflex corners are graded from that end, their first
+/// piece as long as the corner's shorter edge, so that the next corner of the run finds a
+/// sub-node near it (docs/algorithms.md §2, "Graded chords"); with even pieces of about a they
+/// went to a common far node, a fan of slivers.
+TEST(DecomposeConvex, ChordsFromADenseRunAreGradedFromItsEnd) {
+  std::vector<Point2> pts;
+  const int n = 200;
+  for (int i = 0; i <= n; ++i) {
+    const double x = double(i) / n;
+    pts.push_back({x, 0.05 * std::sin(3.141592653589793 * x)});
+  }
+  pts.push_back({1.0, 1.0});
+  pts.push_back({0.0, 1.0});
+  const Polygon p =
+      geometry::validate(geometry::RawPolygon{"<arc>", {geometry::RawRing{pts, {}}}}).polygon;
+  const double a = 0.1;
+  Dcel d = make_boundary_dcel(p, subdivide_boundary(p, a));
+  MeshOptions opt;
+  opt.size = a;
+  decompose_convex(d, opt);
+  check_decomposition(d, geometry::signed_area(p), a, "dense arc");
+  // First pieces of the chords from the arc's reflex corners (to a node that is not an input
+  // vertex), over the arc's spacing h.
+  std::vector<double> first;
+  const auto is_input = [&](Point2 q) { return std::find(pts.begin(), pts.end(), q) != pts.end(); };
+  for (std::uint32_t hi = 0; hi < d.halfedge_capacity(); ++hi) {
+    const HalfedgeId h{hi};
+    if (d.is_removed(h)) continue;
+    const Point2 from = d.point(d.origin(h)), to = d.point(d.target(h));
+    if (!is_input(from) || is_input(to) || from.y <= 0.0 || from.y >= 1.0) continue;
+    first.push_back(std::hypot(to.x - from.x, to.y - from.y) / 0.005);
+  }
+  ASSERT_GE(first.size(), 20u);
+  std::sort(first.begin(), first.end());
+  EXPECT_LT(first[first.size() / 2], 1.5) << "median first piece / h";
 }
 
 TEST(DecomposeConvex, LShapeOneChordFromTheReflexCorner) {

@@ -91,11 +91,13 @@ TEST_P(MesherOnPolygon, AllQuadValidAndPassesMeshcheck) {
   char size[32];
   std::snprintf(size, sizeof size, "--size %.17g", opt.size);
   EXPECT_EQ(run_meshcheck(tmp, data_path(name), &report, size), 0) << "see " << tmp << ".log";
-  // The element size is honoured: median edge length within [0.8 a, 1.25 a] (at coarse sizes
-  // the coastlines' own edges, much shorter than a, dominate, so only from 3000 quads up).
+  // The element size is honoured: median edge length within [0.8 a, 1.25 a] at 1e4 quads (the
+  // issue's sizes). At coarse sizes the coastlines' own edges, much shorter than a, dominate,
+  // and the chords from their dense runs are graded down to that spacing (norway at 3000 quads:
+  // 0.71 a, 0.83 a without the grading), so there only from 0.6 a; below 3000 not at all.
   if (target >= 3000) {
     const double median = report.value("edge_over_size_median", 0.0);
-    EXPECT_GE(median, 0.8) << name;
+    EXPECT_GE(median, target >= 10000 ? 0.8 : 0.6) << name;
     EXPECT_LE(median, 1.25) << name;
   }
   const QualityReport q = mesh_quality(r.mesh);

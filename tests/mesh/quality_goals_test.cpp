@@ -82,10 +82,11 @@ TEST_P(QualityGoal, MeetsGmshOnEveryMeasure) {
   EXPECT_GE(q.scaled_jacobian.p01, g.sj_p01 - kCsvRounding);
   EXPECT_GE(q.scaled_jacobian.mean, g.sj_mean - kCsvRounding);
   EXPECT_LE(q.irregular_fraction, g.irregular + kCsvRounding);
-  // The quad count near the target (the boundary-heavy polygons give more: up to 32% at 1e4,
-  // where their boundary segments are many of the quads, 11% at 1e5).
+  // The quad count near the target (the boundary-heavy polygons give more: up to 38% at 1e4,
+  // norway, whose boundary segments are many of the quads and whose dense runs get graded
+  // chords, 11% at 1e5).
   EXPECT_GT(double(q.quads), 0.95 * g.target);
-  EXPECT_LT(double(q.quads), (g.target < 100000 ? 1.35 : 1.15) * g.target);
+  EXPECT_LT(double(q.quads), (g.target < 100000 ? 1.45 : 1.15) * g.target);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedPolygons, QualityGoal, ::testing::ValuesIn(kGoals),
