@@ -47,6 +47,8 @@ constexpr double kDenseShare = 0.25;
 /// Growth of a graded chord's pieces from its dense end (1.5 did better on fractal coasts at
 /// 1e3 quads, but cost norway's mean at 1e4 0.002 more: docs/algorithms.md §2).
 constexpr double kGradeRatio = 2.0;
+/// Least angle (degrees) a graded chord makes with the edges at its dense corner.
+constexpr double kGradeMinAngle = 1.0;
 
 double cross(Point2 p, Point2 q) { return p.x * q.y - p.y * q.x; }
 
@@ -420,6 +422,11 @@ class Decomposer {
     const double h = std::min(dist(cv.prev, cv.at), dist(cv.at, cv.next));
     const double len = dist(cv.at, cu.at);
     if (!(h < kDenseShare * a_) || !(len > 4.0 * h)) return {};
+    // A sub-node h from the corner lies h·sin(angle) from the corner's edges: a chord leaving
+    // it at under 1° (a last resort, kSliverTier) is not graded. (Under 30°, the sharp tier,
+    // would cost the fractal coasts of docs/robustness.md a third of their p01 gain at 1e4.)
+    const SplitAngles at_c = split_angles_deg(cv, cu.at);
+    if (std::min(at_c.to_next, at_c.to_prev) < kGradeMinAngle) return {};
     std::vector<double> pieces;
     double done = 0.0;
     for (double size = h; size < a_ && done + 2.0 * size < len; size *= kGradeRatio)
