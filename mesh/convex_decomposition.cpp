@@ -413,8 +413,8 @@ class Decomposer {
 
   /// Sub-nodes (from origin(c) to origin(g)) of a chord graded from a corner whose edges are
   /// much shorter than a: pieces of the corner's shortest edge growing by kGradeRatio up to a,
-  /// the rest even, the count of m's parity; empty where c is not dense or a piece fails the
-  /// checks pieces_valid makes of the even ones (the chord then gets m even pieces).
+  /// the rest even, the count of m's parity; empty where c is not dense or the pieces fail
+  /// points_valid (the chord then gets m even pieces).
   [[nodiscard]] std::vector<Point2> graded_points(HalfedgeId c, HalfedgeId g,
                                                   std::uint32_t m) const {
     if (grid_) return {};
@@ -442,15 +442,13 @@ class Decomposer {
       points.push_back(lerp(cv.at, cu.at, at / len));
     }
     if (points.empty()) return {};
-    if (!splits_at_most_180(cv, points.front()) || !in_open_wedge(cu, points.back())) return {};
-    Point2 from = cv.at;
-    for (std::size_t k = 0; k <= points.size(); ++k) {
-      const Point2 to = k < points.size() ? points[k] : cu.at;
-      if (!edges_.segment_clear(from, to, k == 0 ? d_.origin(c) : NodeId{},
-                                k == points.size() ? d_.origin(g) : NodeId{}))
-        return {};
-      from = to;
-    }
+    // A ray's hit edge is already split (split_for_ray): the edge index has its pieces.
+    const auto m_graded = std::uint32_t(points.size() + 1);
+    const auto point = [&](std::uint32_t k) {
+      return k == 0 ? cv.at : k == m_graded ? cu.at : points[k - 1];
+    };
+    if (!points_valid(cv, cu, d_.origin(c), d_.origin(g), m_graded, point, true, nullptr))
+      return {};
     return points;
   }
 
@@ -494,12 +492,21 @@ class Decomposer {
                                   std::uint32_t m, bool resolve, const RaySplit* ray,
                                   std::uint32_t skip_edge = kNoTag) const {
     if (m == 1) return true;
-    const Point2 first = chord_point(cv.at, cu.at, 1, m),
-                 last = chord_point(cv.at, cu.at, m - 1, m);
+    return points_valid(
+        cv, cu, nv, nu, m, [&](std::uint32_t k) { return chord_point(cv.at, cu.at, k, m); },
+        resolve, ray, skip_edge);
+  }
+
+  /// pieces_valid for the chord whose k-th node (k = 0 … m, the ends included) is point(k).
+  template <class PointOf>
+  [[nodiscard]] bool points_valid(const Corner& cv, const Corner& cu, NodeId nv, NodeId nu,
+                                  std::uint32_t m, PointOf point, bool resolve, const RaySplit* ray,
+                                  std::uint32_t skip_edge = kNoTag) const {
+    const Point2 first = point(1), last = point(m - 1);
     if (resolve ? !splits_at_most_180(cv, first) : !in_open_wedge(cv, first)) return false;
     if (!in_open_wedge(cu, last)) return false;
     for (std::uint32_t k = 0; k < m; ++k) {
-      const Point2 a = chord_point(cv.at, cu.at, k, m), b = chord_point(cv.at, cu.at, k + 1, m);
+      const Point2 a = point(k), b = point(k + 1);
       if (!edges_.segment_clear(a, b, k == 0 ? nv : NodeId{}, k + 1 == m ? nu : NodeId{},
                                 skip_edge))
         return false;
