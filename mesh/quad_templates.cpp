@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -251,6 +252,9 @@ class TemplateSearch {
     for (std::size_t k = m - 1; k-- > 0;) left.push_back(inner_at(k));
     for (std::size_t k = j; k <= n; ++k) right.push_back(poly[(i + k) % n]);
     for (std::size_t k = 0; k + 1 < m; ++k) right.push_back(inner_at(k));
+    // A piece whose every quadrangulation has min ≤ bound fails the test below whatever its
+    // best is: such pieces are not searched (the same decisions, and so the same plan).
+    if (cannot_beat(left, bound) || cannot_beat(right, bound)) return;
     const std::uint32_t li = this->best(left);
     if (!piece(li).valid() || piece(li).min_sj <= bound) return;
     const std::uint32_t ri = this->best(right);
@@ -263,6 +267,26 @@ class TemplateSearch {
     c.min_sj = std::min(l.min_sj, r.min_sj);
     c.sum_sj = l.sum_sj + r.sum_sj;
     keep_better(best, std::move(c));
+  }
+
+  /// Whether no quadrangulation of poly has a minimum scaled Jacobian above bound, by its acute
+  /// corners: the quads at a corner of angle θ < 90° split θ, so each has an angle ≤ θ there and
+  /// a scaled Jacobian ≤ sin θ. (kCornerSlack covers the rounding of sin θ against that of a
+  /// quad's own corner: both are a cross product over a square root, a few ulps apart.)
+  [[nodiscard]] bool cannot_beat(const Cycle& poly, double bound) const {
+    if (!(bound > -1.0)) return false;
+    constexpr double kCornerSlack = 1e-12;
+    const std::size_t n = poly.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point2 &prev = pts_[poly[k == 0 ? n - 1 : k - 1]], &p = pts_[poly[k]],
+                   &next = pts_[poly[k + 1 == n ? 0 : k + 1]];
+      const double ax = next.x - p.x, ay = next.y - p.y, bx = prev.x - p.x, by = prev.y - p.y;
+      const double cross = ax * by - ay * bx;
+      if (!(cross > 0.0) || !(ax * bx + ay * by > 0.0)) continue;  // not an acute corner
+      if (cross / std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by)) + kCornerSlack <= bound)
+        return true;
+    }
+    return false;
   }
 
   /// The m − 1 (at most 2) interior nodes of the chord between a and b, from the lower index to
