@@ -271,8 +271,10 @@ struct ChordTerms {
   double beta = 0.0;                  ///< balance term
   CornerList corners_ij, corners_ji;  ///< corner positions of both pieces
 
+  /// The terms of the chord i -> j; its pieces' corners too unless without_corners (then
+  /// find_corners must be called before scoring).
   ChordTerms(const FaceShape& s, const std::vector<double>& prefix, std::uint32_t i_,
-             std::uint32_t j_, const CostWeights& w)
+             std::uint32_t j_, const CostWeights& w, bool without_corners = false)
       : i(i_), j(j_) {
     const std::uint32_t n = s.size();
     n1 = wrap(j + n - i, n);
@@ -282,8 +284,21 @@ struct ChordTerms {
     const double ell = len / std::sqrt(std::max(s.area, 1e-300));  // scale-free within a face
     angle_length = w.angle * phi + w.length * ell;
     beta = balance_term(a1, a2);
+    if (!without_corners) find_corners(s);
+  }
+
+  /// Sets the corner positions of both pieces.
+  void find_corners(const FaceShape& s) {
     corners_ij = piece_corners(s, i, j);
     corners_ji = piece_corners(s, j, i);
+  }
+
+  /// A bound no score of this chord goes below, whatever its count m among the parity-correct
+  /// ones: σ is least at m0 (the right-parity count nearest len / a, and σ = |len / a − m|
+  /// grows away from it), and at most two structured pieces are credited.
+  [[nodiscard]] double cost_floor(std::uint32_t m0, double a, const CostWeights& w) const {
+    return angle_length + w.factor * factor_term(len, a, m0) + w.balance * beta -
+           2.0 * kStructuredBonus;
   }
 
   /// The weighted cost with m segments, minus the credit for each structured piece.
@@ -325,11 +340,19 @@ std::optional<Candidate> best_diagonal(const FaceShape& s, double a, const CostW
   auto consider = [&](std::uint32_t i, std::uint32_t j) {
     if (std::find(seen.begin(), seen.end(), j) != seen.end()) return;
     seen.push_back(j);
-    if (!chord_is_interior(s, i, j) || !chord_is_conditioned(s, i, j, a)) return;
-    const ChordTerms t(s, prefix, i, j, w);
+    if (!chord_is_interior(s, i, j)) return;
+    ChordTerms t(s, prefix, i, j, w, true);
     const std::uint32_t n1 = t.n1;
     const double len = t.len;
     const std::uint32_t m0 = parity_chord_count(len, a, n1);
+    // A chord whose every score would be above the best so far (by more than their rounding)
+    // can neither win nor tie: its conditioning and corners are not worked out.
+    if (best && w.factor >= 0.0) {
+      const double floor = t.cost_floor(m0, a, w);
+      if (floor - best->cost > 1e-9 * (1.0 + std::abs(floor) + std::abs(best->cost))) return;
+    }
+    if (!chord_is_conditioned(s, i, j, a)) return;
+    t.find_corners(s);
     // Counts that make either piece a structured patch, when of the right parity and not far
     // off the chord's length (a factor 2 either way).
     std::array<std::uint32_t, 2> ms{structuring_count(t.corners_ij, n1),
