@@ -147,12 +147,21 @@ std::optional<RayHit> EdgeIndex::cast_ray(Point2 o, Point2 dir, NodeId origin_no
   if (!(norm > 0.0)) return std::nullopt;
   const Point2 u{dir.x / norm, dir.y / norm};
   std::optional<RayHit> best;
-  // Grow the search box geometrically: a near hit costs a small query.
-  for (double reach = max_t / 1024.0;; reach *= 4.0) {
-    reach = std::min(reach, max_t);
+  // The ray is searched piece by piece, each piece's box queried in turn, the pieces doubling in
+  // length up to kMaxPieces-th of max_t: a near hit costs a small query, and a long diagonal ray
+  // is covered by thin boxes instead of one box as wide as it is long (which holds every edge of
+  // a densely sampled boundary in that square). The first piece with a hit holds the nearest
+  // hit: it is the least (t, edge) of all, whatever the pieces.
+  constexpr double kMaxPieces = 64.0;
+  const double cap = max_t / kMaxPieces;
+  double from = 0.0;
+  for (double length = max_t / 1024.0;; length = std::min(2.0 * length, cap)) {
+    const double reach = std::min(from + length, max_t);
+    const Point2 start{o.x + from * u.x, o.y + from * u.y};
     const Point2 end{o.x + reach * u.x, o.y + reach * u.y};
-    for (auto it = impl_->tree.qbegin(bgi::intersects(box_of(o, end))); it != impl_->tree.qend();
-         ++it) {
+    from = reach;
+    for (auto it = impl_->tree.qbegin(bgi::intersects(box_of(start, end)));
+         it != impl_->tree.qend(); ++it) {
       const auto [h, t] = impl_->halves(it->second);
       if (d.origin(h) == origin_node || d.origin(t) == origin_node) continue;
       const Point2 a = d.point(d.origin(h)), b = d.point(d.origin(t));

@@ -1,0 +1,80 @@
+// EdgeIndex::cast_ray against every edge: the nearest hit, whatever the pieces the ray is
+// searched in (a densely sampled ring, rays long and short, every direction).
+#include "mesh/visibility.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace quadra::mesh {
+namespace {
+
+/// A wavy ring of n vertices (r = 1 + 0.2 sin 5θ + 0.05 sin 17θ): 5 lobes, so rays from its
+/// nodes hit the ring near and far.
+std::vector<Point2> wavy_ring(int n) {
+  std::vector<Point2> ring;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / n;
+    const double r = 1.0 + 0.2 * std::sin(5.0 * t) + 0.05 * std::sin(17.0 * t);
+    ring.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return ring;
+}
+
+/// The first edge the ray hits, by testing every edge as cast_ray tests one (the least
+/// (t, edge) with t in (0, max_t]), or nothing.
+std::optional<RayHit> every_edge_hit(const Dcel& d, Point2 o, Point2 dir, NodeId origin,
+                                     double max_t) {
+  const double norm = std::hypot(dir.x, dir.y);
+  const Point2 u{dir.x / norm, dir.y / norm};
+  std::optional<RayHit> best;
+  for (std::uint32_t e = 0; 2 * e < d.halfedge_capacity(); ++e) {
+    const HalfedgeId h{2 * e}, t{2 * e + 1};
+    if (d.origin(h) == origin || d.origin(t) == origin) continue;
+    const Point2 a = d.point(d.origin(h)), b = d.point(d.origin(t));
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double den = u.x * ey - u.y * ex;
+    if (den == 0.0) continue;
+    const double wx = a.x - o.x, wy = a.y - o.y;
+    const double tr = (wx * ey - wy * ex) / den;
+    const double se = (wx * u.y - wy * u.x) / den;
+    if (tr <= 0.0 || se < 0.0 || se > 1.0 || tr > max_t) continue;
+    if (!best || tr < best->t_ray) best = RayHit{h, tr, se};
+  }
+  return best;
+}
+
+TEST(EdgeIndex, CastRayFindsTheNearestHitOfEveryEdge) {
+  const std::vector<Point2> ring = wavy_ring(20000);
+  const Dcel d = Dcel::from_rings({ring});
+  const EdgeIndex index(d);
+  std::mt19937_64 rng(7);
+  auto u = [&] { return double(rng() >> 11) * 0x1p-53; };
+  const double max_t = 3.0;  // about the ring's diagonal
+  int hits = 0, far = 0;
+  for (int k = 0; k < 400; ++k) {
+    const NodeId origin{std::uint32_t(rng() % ring.size())};
+    const double angle = 2.0 * std::numbers::pi * u();
+    const Point2 dir{std::cos(angle), std::sin(angle)};
+    const Point2 o = d.point(origin);
+    const auto got = index.cast_ray(o, dir, origin, max_t);
+    const auto want = every_edge_hit(d, o, dir, origin, max_t);
+    ASSERT_EQ(got.has_value(), want.has_value()) << "ray " << k;
+    if (!got) continue;
+    ++hits;
+    if (want->t_ray > max_t / 16.0) ++far;
+    EXPECT_EQ(got->t_ray, want->t_ray) << "ray " << k;
+    EXPECT_EQ(got->s_edge, want->s_edge) << "ray " << k;
+    EXPECT_EQ(got->halfedge.idx() / 2, want->halfedge.idx() / 2) << "ray " << k;
+  }
+  // Rays into the ring and out of it, and among those in, long ones across a lobe or more.
+  EXPECT_GT(hits, 100);
+  EXPECT_GT(far, 20);
+}
+
+}  // namespace
+}  // namespace quadra::mesh
