@@ -131,6 +131,10 @@ FillPlan choose_plan(const std::vector<Point2>& ring) {
   auto plan = best_template_plan(ring);
   const bool usable = plan && robust(*plan);
   if (usable && plan_min_scaled_jacobian(*plan) >= kPoorTemplate) return *plan;
+  // A fallback that cannot reach kFallbackGain would not replace a usable template (below):
+  // its variants' outer layers tell, without their inner plans' template searches. (A dense
+  // annulus, rings of 2e4 vertices 12 a apart: all 6 667 poor templates.)
+  if (usable && !ring_fan_may_reach(ring, kFallbackGain)) return *plan;
   FillPlan ring_plan = ring_fan_plan(ring);
   const bool fallback_good =
       robust(ring_plan) && plan_min_scaled_jacobian(ring_plan) >= kFallbackGain;

@@ -308,8 +308,9 @@ std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
 
 namespace {
 
-/// The best valid ring-and-ladder plan about the centre c (strictly inside), if any.
-std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2& centre) {
+/// The inner rings tried about the centre (strictly inside), in the order they are tried.
+std::vector<std::vector<Point2>> inner_variants(const std::vector<Point2>& ring,
+                                                const Point2& centre) {
   const double dmin = nearest_node(ring, centre);
   std::vector<std::vector<Point2>> variants;
   for (double rho : {0.5, 0.35, 0.7})  // circles first: valid by construction
@@ -325,6 +326,12 @@ std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2
     variants.push_back(inner_ring(
         ring, centre, [&](std::size_t i) { return flat[i] ? t + kFlatPush * (1.0 - t) : t; }));
   for (double t : {0.5, 0.65}) variants.push_back(bulged_copy(ring, centre, t, flat));
+  return variants;
+}
+
+/// The best valid ring-and-ladder plan about the centre c (strictly inside), if any.
+std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2& centre) {
+  const std::vector<std::vector<Point2>> variants = inner_variants(ring, centre);
   // The best valid plan of the variants that are (or are not) crowded; a crowded one is taken
   // only when no other is valid.
   const double shortest = shortest_edge(ring);
@@ -356,6 +363,19 @@ std::optional<FillPlan> plan_about(const std::vector<Point2>& ring, const Point2
 }
 
 }  // namespace
+
+bool ring_fan_may_reach(const std::vector<Point2>& ring, double min_jacobian) {
+  const std::optional<Point2> first = strict_interior_point(ring);
+  if (!first) return true;  // ring_fan_plan says why it cannot fill the ring
+  const Point2 c = roomy_centre(ring, *first);
+  // The centres ring_fan_plan may use: c, and the first point where c gives no valid plan.
+  for (const Point2& centre : {c, *first})
+    for (const std::vector<Point2>& inner : inner_variants(ring, centre)) {
+      const std::optional<double> ring_min = ring_quads_min_jacobian(ring, inner);
+      if (ring_min && *ring_min >= min_jacobian) return true;
+    }
+  return false;
+}
 
 FillPlan ring_fan_plan(const std::vector<Point2>& ring) {
   const std::optional<Point2> first = strict_interior_point(ring);

@@ -26,4 +26,10 @@ std::vector<PlanQuad> ladder_quads(const std::vector<Point2>& pts,
 /// Throws std::logic_error if no variant passes the exact check.
 FillPlan ring_fan_plan(const std::vector<Point2>& ring);
 
+/// False if every plan ring_fan_plan can return for this ring has a quad whose scaled Jacobian
+/// is below min_jacobian: no variant it tries, about either centre it may use, has ring quads
+/// (between the ring and the variant's inner ring, the plan's outer layer) all reaching it.
+/// True otherwise, and when the ring has no strictly interior point. Costs the ring quads only.
+bool ring_fan_may_reach(const std::vector<Point2>& ring, double min_jacobian);
+
 }  // namespace quadra::mesh
