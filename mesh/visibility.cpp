@@ -107,19 +107,36 @@ bool EdgeIndex::segment_clear(Point2 p, Point2 q, NodeId np, NodeId nq,
 
 namespace {
 
-/// Distance from point p to the segment [a, b] (floating point).
-double point_segment_distance(Point2 p, Point2 a, Point2 b) {
+/// Whether the distance from point p to the segment [a, b] (floating point: the hypot of the
+/// offset to the nearest point) is under clearance. The sum of the squares decides where it is
+/// clearly above or below clearance², far beyond both computations' rounding; only near the bar
+/// is hypot (several times slower; 15% of meshing a 2e5-vertex blob) asked, so the answer is
+/// hypot's. clearance2 = clearance², or 0 where that is not a normal double.
+bool point_segment_within(Point2 p, Point2 a, Point2 b, double clearance, double clearance2) {
   const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
   double t = len2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * ex), p.y - (a.y + t * ey));
+  const double dx = p.x - (a.x + t * ex), dy = p.y - (a.y + t * ey);
+  if (clearance2 > 0.0) {
+    constexpr double kMargin = 1e-9;  // relative; the rounding of either side is ~1e-16
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < 1e290) {
+      if (d2 < clearance2 * (1.0 - kMargin)) return true;
+      if (d2 > clearance2 * (1.0 + kMargin)) return false;
+    }
+  }
+  return std::hypot(dx, dy) < clearance;
 }
 
-/// Distance between two segments that do not cross (floating point): the nearest pair always
-/// has an endpoint of one of them.
-double segment_distance(Point2 p, Point2 q, Point2 a, Point2 b) {
-  return std::min({point_segment_distance(a, p, q), point_segment_distance(b, p, q),
-                   point_segment_distance(p, a, b), point_segment_distance(q, a, b)});
+/// Whether two segments that do not cross (floating point) come closer than clearance: the
+/// nearest pair always has an endpoint of one of them.
+bool segments_within(Point2 p, Point2 q, Point2 a, Point2 b, double clearance) {
+  const double c2 = clearance * clearance;
+  const double clearance2 = c2 > 1e-290 && c2 < 1e290 ? c2 : 0.0;
+  return point_segment_within(a, p, q, clearance, clearance2) ||
+         point_segment_within(b, p, q, clearance, clearance2) ||
+         point_segment_within(p, a, b, clearance, clearance2) ||
+         point_segment_within(q, a, b, clearance, clearance2);
 }
 
 }  // namespace
@@ -135,7 +152,7 @@ bool EdgeIndex::segment_has_clearance(Point2 p, Point2 q, NodeId np, NodeId nq, 
     const auto [h, t] = impl_->halves(e);
     const NodeId a = d.origin(h), b = d.origin(t);
     if (a == np || b == np || a == nq || b == nq) continue;
-    if (segment_distance(p, q, d.point(a), d.point(b)) < clearance) return false;
+    if (segments_within(p, q, d.point(a), d.point(b), clearance)) return false;
   }
   return true;
 }

@@ -1,9 +1,10 @@
-// EdgeIndex::cast_ray against every edge: the nearest hit, whatever the pieces the ray is
-// searched in (a densely sampled ring, rays long and short, every direction).
+// EdgeIndex against every edge: cast_ray's nearest hit, whatever the pieces the ray is searched
+// in, and segment_has_clearance's decision, whatever shortcut spares its square roots.
 #include "mesh/visibility.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -74,6 +75,50 @@ TEST(EdgeIndex, CastRayFindsTheNearestHitOfEveryEdge) {
   // Rays into the ring and out of it, and among those in, long ones across a lobe or more.
   EXPECT_GT(hits, 100);
   EXPECT_GT(far, 20);
+}
+
+/// Distance from p to the segment [a, b] as segment_has_clearance's reference measures it.
+double point_segment_hypot(Point2 p, Point2 a, Point2 b) {
+  const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+  double t = len2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * ex), p.y - (a.y + t * ey));
+}
+
+/// The least distance between [p, q] and an edge not at np or nq (hypot of the nearest offset
+/// over the four endpoint-to-segment pairs, every edge tested).
+double least_distance(const Dcel& d, Point2 p, Point2 q, NodeId np, NodeId nq) {
+  double least = INFINITY;
+  for (std::uint32_t e = 0; 2 * e < d.halfedge_capacity(); ++e) {
+    const NodeId a = d.origin(HalfedgeId{2 * e}), b = d.origin(HalfedgeId{2 * e + 1});
+    if (a == np || b == np || a == nq || b == nq) continue;
+    const Point2 pa = d.point(a), pb = d.point(b);
+    least = std::min({least, point_segment_hypot(pa, p, q), point_segment_hypot(pb, p, q),
+                      point_segment_hypot(p, pa, pb), point_segment_hypot(q, pa, pb)});
+  }
+  return least;
+}
+
+// The clearance test decides as the distances' hypot does, to the last bit: a chord between two
+// nodes of the ring is clear of an edge at distance D for the clearance D itself and not for the
+// next double above it.
+TEST(EdgeIndex, SegmentClearanceDecidesAsTheDistancesHypot) {
+  const std::vector<Point2> ring = wavy_ring(2000);
+  const Dcel d = Dcel::from_rings({ring});
+  const EdgeIndex index(d);
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < 300; ++k) {
+    const NodeId np{std::uint32_t(rng() % ring.size())};
+    const NodeId nq{std::uint32_t((np.idx() + 2 + rng() % 40) % ring.size())};
+    const Point2 p = d.point(np), q = d.point(nq);
+    const double least = least_distance(d, p, q, np, nq);
+    ASSERT_TRUE(least > 0.0 && std::isfinite(least)) << "chord " << k;
+    EXPECT_TRUE(index.segment_has_clearance(p, q, np, nq, least)) << "chord " << k;
+    EXPECT_FALSE(index.segment_has_clearance(p, q, np, nq, std::nextafter(least, INFINITY)))
+        << "chord " << k;
+    EXPECT_TRUE(index.segment_has_clearance(p, q, np, nq, 0.5 * least)) << "chord " << k;
+    EXPECT_FALSE(index.segment_has_clearance(p, q, np, nq, 2.0 * least)) << "chord " << k;
+  }
 }
 
 }  // namespace
