@@ -76,12 +76,21 @@ class Reader {
       return true;
     }
     if (type == "MultiPolygon") {
+      // Empty parts ([], which GeoJSON allows for empty geometries) are no polygon: skipped.
       const json& polys = array(member(g, "coordinates", path), cpath);
-      if (polys.size() != 1) {
-        fail(cpath, "MultiPolygon with " + std::to_string(polys.size()) +
-                        " polygons; Quadra meshes one polygon");
+      std::vector<std::size_t> parts;
+      for (std::size_t k = 0; k < polys.size(); ++k)
+        if (!(polys[k].is_array() && polys[k].empty())) parts.push_back(k);
+      if (parts.size() != 1) {
+        std::string which;
+        for (std::size_t k = 0; k < parts.size() && k < 4; ++k)
+          which += (k ? ", " : " (") + cpath + "[" + std::to_string(parts[k]) + "]";
+        if (!parts.empty()) which += parts.size() > 4 ? ", …)" : ")";
+        fail(cpath, parts.empty() ? std::string("MultiPolygon with no polygon")
+                                  : "MultiPolygon with " + std::to_string(parts.size()) +
+                                        " polygons" + which + "; Quadra meshes one polygon");
       }
-      polygon(polys[0], cpath + "[0]", out);
+      polygon(polys[parts[0]], cpath + "[" + std::to_string(parts[0]) + "]", out);
       return true;
     }
     if (skip_other) return false;

@@ -90,8 +90,9 @@ TEST(CheckCommand, BadFilesExitOneWithMessage) {
       {"bad/holes_crossing.poly.txt", ": holes cross: ring 1 (hole 0) edge 1"},
       {"bad/hole_touching.poly.txt", ":6: hole touches the outer ring"},
       {"bad/multipolygon3.geojson",
-       ": $.features[0].geometry.coordinates: MultiPolygon with 3 polygons; Quadra meshes one "
-       "polygon"},
+       ": $.features[0].geometry.coordinates: MultiPolygon with 3 polygons "
+       "($.features[0].geometry.coordinates[0], $.features[0].geometry.coordinates[1], "
+       "$.features[0].geometry.coordinates[2]); Quadra meshes one polygon"},
       {"bad/truncated.geojson", ": invalid JSON: "},
       {"bad/open_loop.poly", ":3: vertex 1 is an endpoint of 1 segment"},
       {"bad/unknown_extension.xyz", ": unknown polygon format"},

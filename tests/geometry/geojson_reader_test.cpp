@@ -41,6 +41,13 @@ TEST(GeoJsonReader, MultiPolygonWithOnePolygonAndAltitude) {
   EXPECT_EQ(raw.rings[0].lines[1], 0u);
 }
 
+// Empty parts (GeoJSON's empty geometries) are not polygons: the one real part is meshed.
+TEST(GeoJsonReader, MultiPolygonsEmptyPartsAreSkipped) {
+  const auto raw = read(R"({"type":"MultiPolygon","coordinates":[[],[[[0,0],[1,0],[0,1]]],[]]})");
+  ASSERT_EQ(raw.rings.size(), 1u);
+  EXPECT_EQ(raw.rings[0].points.size(), 3u);
+}
+
 TEST(GeoJsonReader, BareGeometry) {
   const auto raw = read(R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[0,1],[0,0]]]})");
   ASSERT_EQ(raw.rings.size(), 1u);
@@ -51,7 +58,10 @@ TEST(GeoJsonReader, ErrorsNameTheJsonPath) {
   EXPECT_EQ(
       error_of(
           R"({"type":"MultiPolygon","coordinates":[[[[0,0],[1,0],[0,1]]],[[[2,0],[3,0],[2,1]]]]})"),
-      "t.geojson: $.coordinates: MultiPolygon with 2 polygons; Quadra meshes one polygon");
+      "t.geojson: $.coordinates: MultiPolygon with 2 polygons ($.coordinates[0], "
+      "$.coordinates[1]); Quadra meshes one polygon");
+  EXPECT_EQ(error_of(R"({"type":"MultiPolygon","coordinates":[[],[]]})"),
+            "t.geojson: $.coordinates: MultiPolygon with no polygon");
   EXPECT_EQ(error_of(R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[1,"one"],[0,0]]]})"),
             "t.geojson: $.coordinates[0][2][1]: expected a number, found string");
   EXPECT_EQ(error_of(R"({"type":"Polygon","coordinates":[[[0,0],[1],[0,1]]]})"),
@@ -82,7 +92,9 @@ TEST(GeoJsonReader, ErrorFiles) {
   EXPECT_EQ(error_of_file("bad/multipolygon3.geojson"),
             kData +
                 "bad/multipolygon3.geojson: $.features[0].geometry.coordinates: MultiPolygon "
-                "with 3 polygons; Quadra meshes one polygon");
+                "with 3 polygons ($.features[0].geometry.coordinates[0], "
+                "$.features[0].geometry.coordinates[1], $.features[0].geometry.coordinates[2]); "
+                "Quadra meshes one polygon");
   EXPECT_EQ(error_of_file("bad/point.geojson"),
             kData +
                 "bad/point.geojson: $.geometry.type: geometry type \"Point\" is not Polygon or "
