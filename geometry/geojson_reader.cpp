@@ -93,6 +93,14 @@ class Reader {
       polygon(polys[parts[0]], cpath + "[" + std::to_string(parts[0]) + "]", out);
       return true;
     }
+    if (type == "GeometryCollection") {  // its first polygonal member, as for features
+      const std::string gpath = path + ".geometries";
+      const json& members = array(member(g, "geometries", path), gpath);
+      for (std::size_t k = 0; k < members.size(); ++k)
+        if (geometry(members[k], gpath + "[" + std::to_string(k) + "]", out, true)) return true;
+      if (skip_other) return false;
+      fail(gpath, "no Polygon or MultiPolygon geometry");
+    }
     if (skip_other) return false;
     fail(path + ".type", "geometry type \"" + type + "\" is not Polygon or MultiPolygon");
   }

@@ -48,6 +48,19 @@ TEST(GeoJsonReader, MultiPolygonsEmptyPartsAreSkipped) {
   EXPECT_EQ(raw.rings[0].points.size(), 3u);
 }
 
+// A GeometryCollection gives its first polygonal member (points and lines are skipped).
+TEST(GeoJsonReader, GeometryCollectionsFirstPolygon) {
+  const auto raw =
+      read(R"({"type":"GeometryCollection","geometries":[{"type":"Point","coordinates":[5,5]},)"
+           R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[0,1]]]},)"
+           R"({"type":"Polygon","coordinates":[[[2,0],[3,0],[2,1],[2,2]]]}]})");
+  ASSERT_EQ(raw.rings.size(), 1u);
+  EXPECT_EQ(raw.rings[0].points.size(), 3u);
+  EXPECT_EQ(error_of(R"({"type":"GeometryCollection","geometries":[{"type":"Point",)"
+                     R"("coordinates":[5,5]}]})"),
+            "t.geojson: $.geometries: no Polygon or MultiPolygon geometry");
+}
+
 TEST(GeoJsonReader, BareGeometry) {
   const auto raw = read(R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[0,1],[0,0]]]})");
   ASSERT_EQ(raw.rings.size(), 1u);
