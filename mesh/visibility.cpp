@@ -6,6 +6,7 @@
 #include <boost/geometry/index/rtree.hpp>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <utility>
 
 #include "geometry/predicates.hpp"
@@ -63,9 +64,43 @@ bool in_open_wedge(const Corner& c, Point2 q) {
 
 // ---- EdgeIndex ------------------------------------------------------------------------------
 
+/// Mean edge lengths per piece of a long diagonal segment's query (EdgeIndex::Impl::piece).
+constexpr double kPieceEdges = 16.0;
+
+/// Calls f(box) for boxes whose union holds every point within grow of the segment [p, q],
+/// until f returns true (then returns true). One box, the segment's grown by `grow`, unless the
+/// segment runs diagonally over more than `piece` in both directions: then the boxes of up to
+/// 64 equal pieces (a power of two of them, so the cuts k / K are exact), each grown by grow and
+/// by 16 ulps of the coordinates (more than the rounding of a cut point), because a square as
+/// wide as a long diagonal chord holds every edge of a dense boundary crossing it.
+template <class F>
+bool any_cover_box(Point2 p, Point2 q, double grow, double piece, const F& f) {
+  const double dx = q.x - p.x, dy = q.y - p.y;
+  const double across = std::min(std::abs(dx), std::abs(dy));
+  int pieces = 1;
+  while (pieces < 64 && across > 2.0 * piece * pieces) pieces *= 2;
+  if (pieces == 1) {
+    return f(BBox(BPoint(std::min(p.x, q.x) - grow, std::min(p.y, q.y) - grow),
+                  BPoint(std::max(p.x, q.x) + grow, std::max(p.y, q.y) + grow)));
+  }
+  const double scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
+  const double pad = grow + 16.0 * std::numeric_limits<double>::epsilon() * scale;
+  Point2 from = p;
+  for (int k = 1; k <= pieces; ++k) {
+    const double t = double(k) / double(pieces);
+    const Point2 to = k == pieces ? q : Point2{p.x + t * dx, p.y + t * dy};
+    if (f(BBox(BPoint(std::min(from.x, to.x) - pad, std::min(from.y, to.y) - pad),
+               BPoint(std::max(from.x, to.x) + pad, std::max(from.y, to.y) + pad))))
+      return true;
+    from = to;
+  }
+  return false;
+}
+
 struct EdgeIndex::Impl {
   const Dcel* dcel;
   bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree;
+  double piece = INFINITY;  ///< longest side of a segment's query box: 16 mean edge lengths
 
   [[nodiscard]] std::pair<HalfedgeId, HalfedgeId> halves(std::uint32_t e) const {
     return {HalfedgeId{2 * e}, HalfedgeId{2 * e + 1}};
@@ -81,6 +116,11 @@ EdgeIndex::EdgeIndex(const Dcel& dcel) : impl_(std::make_unique<Impl>()) {
   std::vector<std::pair<BBox, std::uint32_t>> values;
   for (std::uint32_t e = 0; 2 * e < dcel.halfedge_capacity(); ++e)
     if (!dcel.is_removed(HalfedgeId{2 * e})) values.emplace_back(impl_->box(e), e);
+  double total = 0.0;
+  for (const auto& [box, e] : values)
+    total += std::hypot(box.max_corner().get<0>() - box.min_corner().get<0>(),
+                        box.max_corner().get<1>() - box.min_corner().get<1>());
+  if (!values.empty() && total > 0.0) impl_->piece = kPieceEdges * total / double(values.size());
   impl_->tree = decltype(impl_->tree)(values.begin(), values.end());  // bulk load (packing)
 }
 
@@ -91,18 +131,19 @@ void EdgeIndex::insert(std::uint32_t edge) { impl_->tree.insert({impl_->box(edge
 bool EdgeIndex::segment_clear(Point2 p, Point2 q, NodeId np, NodeId nq,
                               std::uint32_t skip_edge) const {
   const Dcel& d = *impl_->dcel;
-  for (auto it = impl_->tree.qbegin(bgi::intersects(box_of(p, q))); it != impl_->tree.qend();
-       ++it) {
-    const std::uint32_t e = it->second;
-    if (e == skip_edge) continue;
-    const auto [h, t] = impl_->halves(e);
-    const NodeId a = d.origin(h), b = d.origin(t);
-    // Edges at the chord's own end nodes meet it there only: the callers' strict wedge tests
-    // already exclude a collinear overlap.
-    if (a == np || b == np || a == nq || b == nq) continue;
-    if (geometry::segments_intersect(p, q, d.point(a), d.point(b))) return false;
-  }
-  return true;
+  return !any_cover_box(p, q, 0.0, impl_->piece, [&](const BBox& box) {
+    for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
+      const std::uint32_t e = it->second;
+      if (e == skip_edge) continue;
+      const auto [h, t] = impl_->halves(e);
+      const NodeId a = d.origin(h), b = d.origin(t);
+      // Edges at the chord's own end nodes meet it there only: the callers' strict wedge tests
+      // already exclude a collinear overlap.
+      if (a == np || b == np || a == nq || b == nq) continue;
+      if (geometry::segments_intersect(p, q, d.point(a), d.point(b))) return true;
+    }
+    return false;
+  });
 }
 
 namespace {
@@ -144,17 +185,17 @@ bool segments_within(Point2 p, Point2 q, Point2 a, Point2 b, double clearance) {
 bool EdgeIndex::segment_has_clearance(Point2 p, Point2 q, NodeId np, NodeId nq, double clearance,
                                       std::uint32_t skip_edge) const {
   const Dcel& d = *impl_->dcel;
-  const BBox box(BPoint(std::min(p.x, q.x) - clearance, std::min(p.y, q.y) - clearance),
-                 BPoint(std::max(p.x, q.x) + clearance, std::max(p.y, q.y) + clearance));
-  for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
-    const std::uint32_t e = it->second;
-    if (e == skip_edge) continue;
-    const auto [h, t] = impl_->halves(e);
-    const NodeId a = d.origin(h), b = d.origin(t);
-    if (a == np || b == np || a == nq || b == nq) continue;
-    if (segments_within(p, q, d.point(a), d.point(b), clearance)) return false;
-  }
-  return true;
+  return !any_cover_box(p, q, clearance, impl_->piece, [&](const BBox& box) {
+    for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
+      const std::uint32_t e = it->second;
+      if (e == skip_edge) continue;
+      const auto [h, t] = impl_->halves(e);
+      const NodeId a = d.origin(h), b = d.origin(t);
+      if (a == np || b == np || a == nq || b == nq) continue;
+      if (segments_within(p, q, d.point(a), d.point(b), clearance)) return true;
+    }
+    return false;
+  });
 }
 
 std::optional<RayHit> EdgeIndex::cast_ray(Point2 o, Point2 dir, NodeId origin_node,

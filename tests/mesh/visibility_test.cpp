@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "geometry/predicates.hpp"
+
 namespace quadra::mesh {
 namespace {
 
@@ -119,6 +121,50 @@ TEST(EdgeIndex, SegmentClearanceDecidesAsTheDistancesHypot) {
     EXPECT_TRUE(index.segment_has_clearance(p, q, np, nq, 0.5 * least)) << "chord " << k;
     EXPECT_FALSE(index.segment_has_clearance(p, q, np, nq, 2.0 * least)) << "chord " << k;
   }
+}
+
+/// Whether [p, q] meets an edge not at np or nq, every edge tested (segment_clear's reference).
+bool meets_an_edge(const Dcel& d, Point2 p, Point2 q, NodeId np, NodeId nq) {
+  for (std::uint32_t e = 0; 2 * e < d.halfedge_capacity(); ++e) {
+    const NodeId a = d.origin(HalfedgeId{2 * e}), b = d.origin(HalfedgeId{2 * e + 1});
+    if (a == np || b == np || a == nq || b == nq) continue;
+    if (geometry::segments_intersect(p, q, d.point(a), d.point(b))) return true;
+  }
+  return false;
+}
+
+// Long diagonal chords, whose queries go piece by piece (more than 32 mean edge lengths across
+// in both directions): both tests decide as every edge does, crossing chords and clear ones.
+TEST(EdgeIndex, LongChordsAreTestedAgainstEveryEdge) {
+  const std::vector<Point2> ring = wavy_ring(4000);
+  const Dcel d = Dcel::from_rings({ring});
+  const EdgeIndex index(d);
+  double mean = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    mean += std::hypot(b.x - a.x, b.y - a.y) / double(ring.size());
+  }
+  std::mt19937_64 rng(13);
+  int long_clear = 0, long_crossing = 0;
+  for (int k = 0; k < 400; ++k) {
+    const NodeId np{std::uint32_t(rng() % ring.size())};
+    const NodeId nq{std::uint32_t((np.idx() + 2 + rng() % 1500) % ring.size())};
+    const Point2 p = d.point(np), q = d.point(nq);
+    const bool crossing = meets_an_edge(d, p, q, np, nq);
+    ASSERT_EQ(index.segment_clear(p, q, np, nq), !crossing) << "chord " << k;
+    const bool is_long = std::min(std::abs(q.x - p.x), std::abs(q.y - p.y)) > 64.0 * mean;
+    if (crossing) {
+      long_crossing += is_long;
+      continue;
+    }
+    const double least = least_distance(d, p, q, np, nq);
+    EXPECT_TRUE(index.segment_has_clearance(p, q, np, nq, least)) << "chord " << k;
+    EXPECT_FALSE(index.segment_has_clearance(p, q, np, nq, std::nextafter(least, INFINITY)))
+        << "chord " << k;
+    long_clear += is_long;
+  }
+  EXPECT_GT(long_clear, 10);
+  EXPECT_GT(long_crossing, 10);
 }
 
 }  // namespace
