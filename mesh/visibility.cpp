@@ -109,6 +109,23 @@ struct EdgeIndex::Impl {
     const auto [h, t] = halves(e);
     return box_of(dcel->point(dcel->origin(h)), dcel->point(dcel->origin(t)));
   }
+  /// Whether test(a, b) holds for an indexed edge a–b within grow of the segment [p, q] (its box
+  /// meets any_cover_box's boxes), other than skip_edge and the edges at node np or nq.
+  template <class Test>
+  [[nodiscard]] bool any_edge(Point2 p, Point2 q, NodeId np, NodeId nq, std::uint32_t skip_edge,
+                              double grow, const Test& test) const {
+    return any_cover_box(p, q, grow, piece, [&](const BBox& query) {
+      for (auto it = tree.qbegin(bgi::intersects(query)); it != tree.qend(); ++it) {
+        const std::uint32_t e = it->second;
+        if (e == skip_edge) continue;
+        const auto [h, t] = halves(e);
+        const NodeId a = dcel->origin(h), b = dcel->origin(t);
+        if (a == np || b == np || a == nq || b == nq) continue;
+        if (test(dcel->point(a), dcel->point(b))) return true;
+      }
+      return false;
+    });
+  }
 };
 
 EdgeIndex::EdgeIndex(const Dcel& dcel) : impl_(std::make_unique<Impl>()) {
@@ -130,19 +147,10 @@ void EdgeIndex::insert(std::uint32_t edge) { impl_->tree.insert({impl_->box(edge
 
 bool EdgeIndex::segment_clear(Point2 p, Point2 q, NodeId np, NodeId nq,
                               std::uint32_t skip_edge) const {
-  const Dcel& d = *impl_->dcel;
-  return !any_cover_box(p, q, 0.0, impl_->piece, [&](const BBox& box) {
-    for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
-      const std::uint32_t e = it->second;
-      if (e == skip_edge) continue;
-      const auto [h, t] = impl_->halves(e);
-      const NodeId a = d.origin(h), b = d.origin(t);
-      // Edges at the chord's own end nodes meet it there only: the callers' strict wedge tests
-      // already exclude a collinear overlap.
-      if (a == np || b == np || a == nq || b == nq) continue;
-      if (geometry::segments_intersect(p, q, d.point(a), d.point(b))) return true;
-    }
-    return false;
+  // Edges at the chord's own end nodes meet it there only: the callers' strict wedge tests
+  // already exclude a collinear overlap.
+  return !impl_->any_edge(p, q, np, nq, skip_edge, 0.0, [&](Point2 a, Point2 b) {
+    return geometry::segments_intersect(p, q, a, b);
   });
 }
 
@@ -184,17 +192,8 @@ bool segments_within(Point2 p, Point2 q, Point2 a, Point2 b, double clearance) {
 
 bool EdgeIndex::segment_has_clearance(Point2 p, Point2 q, NodeId np, NodeId nq, double clearance,
                                       std::uint32_t skip_edge) const {
-  const Dcel& d = *impl_->dcel;
-  return !any_cover_box(p, q, clearance, impl_->piece, [&](const BBox& box) {
-    for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
-      const std::uint32_t e = it->second;
-      if (e == skip_edge) continue;
-      const auto [h, t] = impl_->halves(e);
-      const NodeId a = d.origin(h), b = d.origin(t);
-      if (a == np || b == np || a == nq || b == nq) continue;
-      if (segments_within(p, q, d.point(a), d.point(b), clearance)) return true;
-    }
-    return false;
+  return !impl_->any_edge(p, q, np, nq, skip_edge, clearance, [&](Point2 a, Point2 b) {
+    return segments_within(p, q, a, b, clearance);
   });
 }
 

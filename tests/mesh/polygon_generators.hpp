@@ -16,6 +16,10 @@ using geometry::Point2;
 /// Rings as written to a file: outer first (any orientation), then holes.
 using Rings = std::vector<std::vector<Point2>>;
 
+/// A double in [0, 1) from the generator's top 53 bits: the same on every standard library
+/// (std::uniform_real_distribution is not), for tests whose golden values depend on it.
+inline double unit_double(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1p-53; }
+
 /// Star-shaped about the origin: n sorted random angles, radii in [r_min, 1].
 inline Rings random_star(std::mt19937& rng, int n, double r_min = 0.3) {
   std::uniform_real_distribution<double> ang(0.0, 2 * std::numbers::pi), rad(r_min, 1.0);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mesh/fill_plan.hpp"
+#include "mesh/polygon_generators.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 /// radii in [0.5, 1) (std::mt19937_64 seeded 20261222, doubles from its top 53 bits).
 std::vector<std::vector<Point2>> random_star_rings(int count) {
   std::mt19937_64 rng(20261222);
-  auto u = [&] { return double(rng() >> 11) * 0x1p-53; };
+  auto u = [&] { return test::unit_double(rng); };
   std::vector<std::vector<Point2>> rings;
   for (int k = 0; k < count; ++k) {
     const int n = k % 3 == 0 ? 8 : 10;

@@ -12,6 +12,7 @@
 
 #include "geometry/validate.hpp"
 #include "mesh/fill_plan.hpp"
+#include "mesh/polygon_generators.hpp"
 #include "mesh/quad_mesher.hpp"
 #include "mesh/quality.hpp"
 
@@ -22,7 +23,7 @@ namespace {
 /// [0.002, 0.022), closed by two nodes 0.2–2.2 inwards (std::mt19937_64 seeded 5), CCW.
 std::vector<std::vector<Point2>> arc_faces(int count) {
   std::mt19937_64 rng(5);
-  auto u = [&] { return double(rng() >> 11) * 0x1p-53; };
+  auto u = [&] { return test::unit_double(rng); };
   std::vector<std::vector<Point2>> faces;
   for (int k = 0; k < count; ++k) {
     const int m = 8 + 2 * (k % 2);

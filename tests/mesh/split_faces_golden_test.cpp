@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/validate.hpp"
+#include "mesh/polygon_generators.hpp"
 #include "mesh/quad_mesher.hpp"
 
 namespace quadra::mesh {
@@ -19,7 +20,7 @@ namespace {
 /// seeded 1222 + k, doubles from its top 53 bits).
 geometry::Polygon random_star(int k) {
   std::mt19937_64 rng(1222 + k);
-  auto u = [&] { return double(rng() >> 11) * 0x1p-53; };
+  auto u = [&] { return test::unit_double(rng); };
   const int n = 12 + 4 * k;
   std::vector<double> theta(n);
   for (int i = 0; i < n; ++i) theta[i] = 2.0 * std::numbers::pi * (i + 0.8 * u()) / n;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/predicates.hpp"
+#include "mesh/polygon_generators.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -56,7 +57,7 @@ TEST(EdgeIndex, CastRayFindsTheNearestHitOfEveryEdge) {
   const Dcel d = Dcel::from_rings({ring});
   const EdgeIndex index(d);
   std::mt19937_64 rng(7);
-  auto u = [&] { return double(rng() >> 11) * 0x1p-53; };
+  auto u = [&] { return test::unit_double(rng); };
   const double max_t = 3.0;  // about the ring's diagonal
   int hits = 0, far = 0;
   for (int k = 0; k < 400; ++k) {
