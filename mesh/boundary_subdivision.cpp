@@ -13,6 +13,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/chord.hpp"
+#include "mesh/needle_ladder.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -35,6 +36,43 @@ double edge_length(const Ring& ring, std::size_t i) {
 /// Plain count of an ordinary edge: max(1, round(L/a)).
 std::uint32_t ordinary_count(double length, double a) {
   return std::uint32_t(std::max(1.0, std::round(length / a)));
+}
+
+/// Whether ring vertex i is a needle tip: a convex corner sharper than kNeedleDeg.
+bool is_needle_tip(const Ring& ring, std::size_t i) {
+  const std::size_t n = ring.points.size();
+  const Point2 u = ring.points[(i + n - 1) % n], v = ring.points[i], w = ring.points[(i + 1) % n];
+  const double ox = w.x - v.x, oy = w.y - v.y, ix = u.x - v.x, iy = u.y - v.y;
+  const double cross = ox * iy - oy * ix, dot = ox * ix + oy * iy;
+  return cross > 0.0 && std::atan2(cross, dot) * (180.0 / M_PI) < kNeedleDeg;
+}
+
+/// Distances from an edge's start of its m − 1 sub-nodes (edge length len): evenly spaced, but
+/// where exactly one end is a needle tip and the edge is the longer side there, the first nodes
+/// from the tip sit at the distances of the shorter side's nodes (spacing s = its length over
+/// its count), so that rungs across the needle meet both sides square (docs/algorithms.md §1).
+std::vector<double> sub_node_fractions(const Ring& ring, const std::vector<std::uint32_t>& counts,
+                                       std::size_t i) {
+  const std::size_t n = ring.points.size();
+  const std::uint32_t m = counts[i];
+  std::vector<double> t(m - 1);
+  for (std::uint32_t k = 1; k < m; ++k) t[k - 1] = double(k) / m;
+  if (m < 2) return t;
+  const bool tip_start = is_needle_tip(ring, i), tip_end = is_needle_tip(ring, (i + 1) % n);
+  if (tip_start == tip_end) return t;
+  const std::size_t partner = tip_start ? (i + n - 1) % n : (i + 1) % n;
+  const double len = edge_length(ring, i), other = edge_length(ring, partner);
+  if (other >= len) return t;  // the shorter side keeps even spacing
+  const double s = other / counts[partner];
+  std::uint32_t k = std::min(counts[partner], m - 1);
+  while (k > 0 && (len - k * s) / (m - k) < 0.5 * s) --k;
+  if (k == 0) return t;
+  const double rest = (len - k * s) / (m - k);
+  std::vector<double> d(m - 1);
+  for (std::uint32_t j = 1; j < m; ++j) d[j - 1] = j <= k ? j * s : k * s + (j - k) * rest;
+  for (std::uint32_t j = 1; j < m; ++j)
+    t[j - 1] = tip_start ? d[j - 1] / len : 1.0 - d[m - 1 - j] / len;
+  return t;
 }
 
 /// Line ids of a ring's edges: consecutive edges through an exactly flat input vertex share one
@@ -93,8 +131,7 @@ std::uint32_t stations_between(const std::vector<double>& st, double u, double w
 }  // namespace
 
 BoundaryCounts plan_boundary(const geometry::Polygon& polygon, double a) {
-  if (!(a > 0.0) || !std::isfinite(a))
-    throw std::invalid_argument("plan_boundary: a must be > 0");
+  if (!(a > 0.0) || !std::isfinite(a)) throw std::invalid_argument("plan_boundary: a must be > 0");
   const auto rings = rings_of(polygon);
   if (!is_orthogonal(rings)) return subdivide_boundary(polygon, a);
   std::vector<double> xs, ys;
@@ -181,8 +218,9 @@ Dcel make_boundary_dcel(const geometry::Polygon& polygon, const BoundaryCounts& 
         if (u > w) std::reverse(st.begin(), st.end());
         if (st.size() + 1 != m) st.clear();  // counts not from plan_boundary: even spacing
       }
+      const std::vector<double> frac = sub_node_fractions(ring, counts.counts[r], i);
       for (std::uint32_t k = 0; k < m; ++k) {
-        const double t = double(k) / m;
+        const double t = k == 0 ? 0.0 : frac[k - 1];
         Point2 s = k == 0 ? p : Point2{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
         if (k > 0 && !st.empty()) s = horizontal ? Point2{st[k - 1], p.y} : Point2{p.x, st[k - 1]};
         pts[r].push_back(s);

@@ -43,7 +43,9 @@ BoundaryCounts plan_boundary(const geometry::Polygon& polygon, double a);
 
 /// The initial mesh: one bounded face (outer ring subdivided as counted, holes as inner
 /// cycles), every sub-node placed evenly along its edge (or at the stations of counts.grid_x /
-/// grid_y, see plan_boundary). Boundary tags = the file edge index
+/// grid_y, see plan_boundary), except at a needle tip (a convex corner under kNeedleDeg): there
+/// the longer side's first nodes from the tip sit at the distances of the shorter side's, so that
+/// the needle's rungs meet both sides square (docs/algorithms.md §1). Boundary tags = the file edge index
 /// (Ring::source_edge), ring attribute as kRingAttribute, input vertices marked.
 Dcel make_boundary_dcel(const geometry::Polygon& polygon, const BoundaryCounts& counts);
 

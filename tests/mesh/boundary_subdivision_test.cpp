@@ -5,15 +5,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "geometry/polygon_io.hpp"
+#include "geometry/polygon_measures.hpp"
+#include "geometry/validate.hpp"
 #include "mesh/chord.hpp"
 #include "mesh/convex_decomposition.hpp"
 #include "mesh/face_fill.hpp"
 #include "mesh/mesh_options.hpp"
+#include "mesh/polygon_generators.hpp"
+#include "mesh/quad_mesher.hpp"
+#include "mesh/quality.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -190,6 +197,97 @@ TEST(MakeBoundaryDcel, NodesTagsRingsAndInputVertices) {
   }
   EXPECT_EQ(outer_sub, 41u);
   EXPECT_EQ(hole_sub, 11u);
+}
+
+/// The sub-nodes of edge e of the outer ring (in ring order), from make_boundary_dcel.
+std::vector<Point2> edge_sub_nodes(const Dcel& d, std::uint32_t e) {
+  std::vector<Point2> out;
+  HalfedgeId start;
+  for (std::uint32_t h = 0; h < d.halfedge_capacity(); ++h) {
+    const HalfedgeId he{h};
+    if (d.face_of(he) == kOuter || d.boundary_tag(he) != e) continue;
+    if (d.boundary_tag(d.prev(he)) != e) start = he;  // the sub-edge leaving the edge's start
+  }
+  for (HalfedgeId he = start; d.boundary_tag(d.next(he)) == e; he = d.next(he))
+    out.push_back(d.point(d.target(he)));
+  return out;
+}
+
+double distance(const Point2& p, const Point2& q) { return std::hypot(q.x - p.x, q.y - p.y); }
+
+TEST(MakeBoundaryDcel, NeedleSidesGetMatchedDistancesFromTheTip) {
+  // Tip (0, 0) of 8.1°; sides T->P (10, the longer) and Q->T (7.07, the shorter). At a = 1 they
+  // get 10 and 7 sub-edges; the shorter one is even (s = 7.07 / 7), the longer one has its 7
+  // first nodes at the same distances from the tip, then 3 even ones to P.
+  const Polygon p{ring({{0, 0}, {10, 0}, {10, 3}, {7, 1}}), {}};
+  const auto c = subdivide_boundary(p, 1.0);
+  ASSERT_EQ(c.counts[0], (std::vector<std::uint32_t>{10, 3, 4, 7}));
+  const Dcel d = make_boundary_dcel(p, c);
+  const std::vector<Point2> longer = edge_sub_nodes(d, 0), shorter = edge_sub_nodes(d, 3);
+  ASSERT_EQ(longer.size(), 9u);
+  ASSERT_EQ(shorter.size(), 6u);
+  const Point2 tip{0, 0};
+  const double s = std::hypot(7.0, 1.0) / 7.0;
+  for (std::size_t j = 1; j <= 6; ++j) {
+    EXPECT_NEAR(distance(tip, shorter[6 - j]), j * s, 1e-12) << j;
+    EXPECT_NEAR(distance(tip, longer[j - 1]), j * s, 1e-12) << j;
+  }
+  EXPECT_NEAR(distance(tip, longer[6]), 7 * s, 1e-12);
+  const double rest = (10.0 - 7 * s) / 3.0;
+  EXPECT_NEAR(distance(longer[6], longer[7]), rest, 1e-12);
+  EXPECT_NEAR(distance(longer[8], {10, 0}), rest, 1e-12);
+}
+
+TEST(MakeBoundaryDcel, EdgeBetweenTwoNeedleTipsStaysEven) {
+  // A thin triangle: tips at both ends of its base (5.7° each), the apex at 169°.
+  const Polygon p{ring({{0, 0}, {10, 0}, {5, 0.5}}), {}};
+  const auto c = subdivide_boundary(p, 1.0);
+  const Dcel d = make_boundary_dcel(p, c);
+  for (std::uint32_t e = 0; e < 3; ++e) {
+    const std::vector<Point2> nodes = edge_sub_nodes(d, e);
+    const Point2 a = p.outer.points[e], b = p.outer.points[(e + 1) % 3];
+    ASSERT_EQ(nodes.size() + 1, c.counts[0][e]);
+    for (std::size_t j = 0; j < nodes.size(); ++j)
+      EXPECT_NEAR(distance(a, nodes[j]), (j + 1) * distance(a, b) / c.counts[0][e], 1e-12);
+  }
+}
+
+/// Spiky star k: 300 vertices at sorted random angles; radius in [0.3, 1) with probability 0.7,
+/// else in [0.05, 0.3) (std::mt19937_64 seeded 40 + k, doubles from its top 53 bits): needles of
+/// a few degrees with sides of unequal length.
+Polygon spiky_star(int k) {
+  std::mt19937_64 rng(40 + k);
+  auto u = [&] { return test::unit_double(rng); };
+  std::vector<double> theta(300);
+  for (double& t : theta) t = 2.0 * std::numbers::pi * u();
+  std::sort(theta.begin(), theta.end());
+  geometry::RawRing raw;
+  for (double t : theta) {
+    const double r = u() < 0.7 ? 0.3 + 0.7 * u() : 0.05 + 0.25 * u();
+    raw.points.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return geometry::validate(geometry::RawPolygon{"<spiky " + std::to_string(k) + ">", {raw}})
+      .polygon;
+}
+
+TEST(SubdivideBoundary, SpikyStarsMeshWellWithMatchedNeedleSides) {
+  // Golden 1st percentile and mean scaled Jacobian at about 1e4 quads (1.5–1.7e4 made). With
+  // evenly spaced needle sides they were (0.042, 0.911), (0.093, 0.921), (0.051, 0.886) and
+  // (0.194, 0.924): long thin quads slanted across the needles.
+  const double golden[][2] = {
+      {0.4410, 0.9633}, {0.5954, 0.9599}, {0.5431, 0.9575}, {0.5483, 0.9587}};
+  for (int k = 0; k < 4; ++k) {
+    const Polygon p = spiky_star(k);
+    MeshOptions options;
+    options.size = std::sqrt(std::abs(geometry::signed_area(p)) / 1e4);
+    options.threads = 1;
+    const QuadMesh mesh = mesh_polygon(p, options).mesh;
+    std::vector<double> sj;
+    for (const QuadQuality& q : quad_qualities(mesh)) sj.push_back(q.scaled_jacobian);
+    const double mean = std::accumulate(sj.begin(), sj.end(), 0.0) / double(sj.size());
+    EXPECT_NEAR(percentile(sj, 1.0), golden[k][0], 1e-4) << k;
+    EXPECT_NEAR(mean, golden[k][1], 1e-4) << k;
+  }
 }
 
 TEST(MakeBoundaryDcel, InputVertexIndicesFollowTheRing) {
