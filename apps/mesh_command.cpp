@@ -38,6 +38,7 @@ struct MeshArgs {
   double size = 0.0;
   std::string output;
   std::string weights;
+  bool no_rotate = false;
   bool no_smooth = false;
   int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
   int threads = 0;  ///< --threads N: threads of split and fill planning, smoothing (0: all cores)
@@ -202,6 +203,7 @@ int run_mesh(const MeshArgs& args) {
   mesh::MeshOptions options;
   options.size = args.size;
   options.weights = parse_weights(args.weights);
+  options.rotate = !args.no_rotate;
   options.smooth = !args.no_smooth;
   if (args.smooth_iterations < 0)
     throw geometry::InputError("--smooth-iterations: must be >= 0, got " +
@@ -240,6 +242,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->output, "Output: .msh, .vtu, .svg, .png or .pdf")
       ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
+  cmd->add_flag("--no-rotate", args->no_rotate,
+                "Skip the edge rotations that even node valences before smoothing");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
   cmd->add_option("--smooth-iterations", args->smooth_iterations,
                   "Most smoothing sweeps (default 60; stops earlier when settled)");
@@ -268,7 +272,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0.0, 1.0));
   auto* stages = cmd->add_option("--stages", args->stages,
                                  "Write a picture of the mesh after each stage into DIR "
-                                 "(1-subdivide_boundary.png ... 5-smooth.png)");
+                                 "(1-subdivide_boundary.png ... 6-smooth.png)");
   cmd->add_option("--stages-format", args->stages_format, "--stages pictures: png (default) or svg")
       ->check(CLI::IsMember({"png", "svg"}))
       ->needs(stages);
@@ -277,8 +281,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
       if (cmd->count(tri_merge_only) > 0 && args->method != "tri-merge")
         throw CLI::ValidationError(tri_merge_only, "applies to --method tri-merge only");
     if (args->method != "direct")
-      for (const char* direct_only :
-           {"--weights", "--no-smooth", "--smooth-iterations", "--color-quality", "--stages"})
+      for (const char* direct_only : {"--weights", "--no-rotate", "--no-smooth",
+                                      "--smooth-iterations", "--color-quality", "--stages"})
         if (cmd->count(direct_only) > 0)
           throw CLI::ValidationError(direct_only, "applies to --method direct only");
     action = [args] { return run_mesh(*args); };

@@ -22,6 +22,7 @@
 #include "mesh/chord.hpp"
 #include "mesh/convex_decomposition.hpp"
 #include "mesh/deadline.hpp"
+#include "mesh/edge_rotation.hpp"
 #include "mesh/face_fill.hpp"
 #include "mesh/loop_pool.hpp"
 #include "mesh/narrow_gaps.hpp"
@@ -318,6 +319,8 @@ Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, St
   stage(times, on_stage, observer, dcel, "split_faces", [&] { split_faces(dcel, options); });
   stage(times, on_stage, observer, dcel, "fill_faces",
         [&] { fill_all_faces(dcel, options.threads); });
+  if (options.rotate)
+    stage(times, on_stage, observer, dcel, "rotate_edges", [&] { (void)rotate_edges(dcel); });
   if (options.smooth)
     stage(times, on_stage, observer, dcel, "smooth",
           [&] { smooth(dcel, options.smoothing_iterations, options.threads); });

@@ -30,7 +30,8 @@ struct MeshResult {
 using StageCallback = std::function<void(const std::string&)>;
 
 /// Called after each stage that ran, with its name ("subdivide_boundary", "decompose_convex",
-/// "split_faces", "fill_faces", "smooth"; no "smooth" with options.smooth false) and the DCEL as
+/// "split_faces", "fill_faces", "rotate_edges", "smooth"; no "rotate_edges" or "smooth" with
+/// options.rotate or options.smooth false) and the DCEL as
 /// that stage left it (removed records still in place), e.g. to draw it. Not timed as part of
 /// the stage; an exception it throws propagates out of the mesher.
 using StageObserver = std::function<void(const char* stage, const Dcel& dcel)>;

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 const std::string kStar = QUADRA_TEST_DATA_DIR "/star5.poly.txt";
 const std::vector<std::string> kFiles = {"1-subdivide_boundary", "2-decompose_convex",
-                                         "3-split_faces", "4-fill_faces", "5-smooth"};
+                                         "3-split_faces",        "4-fill_faces",
+                                         "5-rotate_edges",       "6-smooth"};
 
 fs::path temp(const std::string& name) {
   return fs::path(::testing::TempDir()) / ("quadra_stages_" + name);
@@ -48,7 +49,7 @@ TEST(MeshStagesCommand, WritesFivePngPictures) {
   }
 }
 
-TEST(MeshStagesCommand, SvgFormatAndNoSmoothWritesFour) {
+TEST(MeshStagesCommand, SvgFormatAndNoSmoothWritesFive) {
   const fs::path dir = temp("svg");
   fs::remove_all(dir);
   const std::string out = temp("svg_mesh.msh").string();
@@ -57,7 +58,7 @@ TEST(MeshStagesCommand, SvgFormatAndNoSmoothWritesFour) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (std::size_t i = 0; i < kFiles.size(); ++i) {
     const fs::path svg = dir / (kFiles[i] + ".svg");
-    EXPECT_EQ(fs::exists(svg), i < 4) << svg;  // no smoothing, no picture of it
+    EXPECT_EQ(fs::exists(svg), i < 5) << svg;  // no smoothing, no picture of it
     if (fs::exists(svg)) {
       EXPECT_NE(slurp(svg.string()).find("<svg"), std::string::npos);
     }

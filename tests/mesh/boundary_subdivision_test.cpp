@@ -281,6 +281,7 @@ TEST(SubdivideBoundary, SpikyStarsMeshWellWithMatchedNeedleSides) {
     MeshOptions options;
     options.size = std::sqrt(std::abs(geometry::signed_area(p)) / 1e4);
     options.threads = 1;
+    options.rotate = false;  // the subdivision's effect alone, as recorded
     const QuadMesh mesh = mesh_polygon(p, options).mesh;
     std::vector<double> sj;
     for (const QuadQuality& q : quad_qualities(mesh)) sj.push_back(q.scaled_jacobian);

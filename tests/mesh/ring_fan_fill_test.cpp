@@ -75,6 +75,7 @@ TEST(RingFanFill, DenseAnnulusKeepsItsMesh) {
   MeshOptions options;
   options.size = 0.4;
   options.threads = 1;
+  options.rotate = false;  // the fill's mesh, as recorded
   const QualityReport q = mesh_quality(mesh_polygon(polygon, options).mesh);
   EXPECT_EQ(q.invalid, 0u);
   EXPECT_EQ(q.quads, 30091u);

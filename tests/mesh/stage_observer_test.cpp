@@ -19,7 +19,7 @@ geometry::Polygon star5() {
 }
 
 const std::vector<std::string> kStages = {"subdivide_boundary", "decompose_convex", "split_faces",
-                                          "fill_faces", "smooth"};
+                                          "fill_faces",         "rotate_edges",     "smooth"};
 
 TEST(StageObserver, CalledOncePerStageInOrder) {
   MeshOptions options;
@@ -36,7 +36,7 @@ TEST(StageObserver, CalledOncePerStageInOrder) {
         EXPECT_EQ(started.back(), stage);
       });
   EXPECT_EQ(seen, kStages);
-  ASSERT_EQ(faces.size(), 5u);
+  ASSERT_EQ(faces.size(), 6u);
   EXPECT_EQ(faces.front(), 1u);                       // the subdivided boundary: one face
   EXPECT_EQ(faces.back(), result.mesh.quads.size());  // what smoothing left is what is exported
   // Only the stages are observed, not the export.
@@ -54,6 +54,18 @@ TEST(StageObserver, NoSmoothStageWhenSmoothingIsOff) {
   EXPECT_EQ(seen, std::vector<std::string>(kStages.begin(), kStages.end() - 1));
 }
 
+TEST(StageObserver, NoRotationStageWhenRotationIsOff) {
+  MeshOptions options;
+  options.size = 0.05;
+  options.rotate = false;
+  std::vector<std::string> seen;
+  const Dcel dcel =
+      mesh_polygon_dcel(star5(), options, nullptr, {},
+                        [&](const char* stage, const Dcel&) { seen.emplace_back(stage); });
+  EXPECT_EQ(seen, (std::vector<std::string>{"subdivide_boundary", "decompose_convex", "split_faces",
+                                            "fill_faces", "smooth"}));
+}
+
 TEST(StageObserver, SameMeshWithAndWithoutObserver) {
   MeshOptions options;
   options.size = 0.04;
@@ -61,7 +73,7 @@ TEST(StageObserver, SameMeshWithAndWithoutObserver) {
   int calls = 0;
   const MeshResult observed =
       mesh_polygon(star5(), options, {}, [&](const char*, const Dcel&) { ++calls; });
-  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(calls, 6);
   ASSERT_EQ(plain.mesh.nodes.size(), observed.mesh.nodes.size());
   EXPECT_EQ(plain.mesh.quads, observed.mesh.quads);
   for (std::size_t i = 0; i < plain.mesh.nodes.size(); ++i) {
