@@ -521,6 +521,41 @@ void Dcel::remove_edge(HalfedgeId h) {
   ++removed_faces_;
 }
 
+void Dcel::rotate_edge(HalfedgeId h, HalfedgeId ei, HalfedgeId ej) {
+  if (!h.valid() || h.idx() >= halfedge_capacity() || is_removed(h))
+    fail("rotate_edge: " + id_str(h) + " is not a live half-edge");
+  const HalfedgeId t = twin(h);
+  const FaceId f1 = face_of(h), f2 = face_of(t);
+  if (f1 == kOuter || f2 == kOuter) fail("rotate_edge: " + id_str(h) + " is a boundary edge");
+  if (f1 == f2) fail("rotate_edge: both sides of " + id_str(h) + " are " + id_str(f1));
+  if (!inner_cycles(f1).empty() || !inner_cycles(f2).empty())
+    fail("rotate_edge: a face of " + id_str(h) + " has inner cycles");
+  if (!on_cycle(h, face(f1).halfedge) || !on_cycle(t, face(f2).halfedge))
+    fail("rotate_edge: " + id_str(h) + " is on an inner cycle");
+  const HalfedgeId hn = next(h), hp = prev(h), tn = next(t), tp = prev(t);
+  if (ei == h || ei == hn || !on_cycle(h, ei))
+    fail("rotate_edge: " + id_str(ei) + " is not a free half-edge of " + id_str(f1));
+  if (ej == t || ej == tn || !on_cycle(t, ej))
+    fail("rotate_edge: " + id_str(ej) + " is not a free half-edge of " + id_str(f2));
+  const NodeId u = origin(h), v = origin(t);
+  const HalfedgeId ei_prev = prev(ei), ej_prev = prev(ej);
+  // f1: ei … hp, tn … prev(ej), h; f2: ej … tp, hn … prev(ei), twin(h).
+  link(hp, tn);
+  link(ej_prev, h);
+  link(h, ei);
+  link(tp, hn);
+  link(ei_prev, t);
+  link(t, ej);
+  he(h).origin = origin(ej);
+  he(t).origin = origin(ei);
+  for (HalfedgeId x = tn; x != h; x = next(x)) he(x).face = f1;
+  for (HalfedgeId x = hn; x != t; x = next(x)) he(x).face = f2;
+  faces_[f1.idx()].halfedge = ei;
+  faces_[f2.idx()].halfedge = ej;
+  if (node(u).halfedge == h) nodes_[u.idx()].halfedge = tn;
+  if (node(v).halfedge == t) nodes_[v.idx()].halfedge = hn;
+}
+
 void Dcel::compact() {
   // Maps: new_to_old per kind, old_to_new for the remap of references.
   std::vector<std::uint32_t> node_new_to_old(nodes_.size());

@@ -200,6 +200,15 @@ class Dcel {
   /// inner cycles of the removed face move to the survivor; node(n).halfedge of both endpoints
   /// is re-pointed if needed. O(size f1 + size f2).
   void remove_edge(HalfedgeId h);
+  /// Rotate-edge: moves the edge of h (between bounded faces f1 = face_of(h) and f2 =
+  /// face_of(twin(h)), neither with inner cycles) to join origin(ei) and origin(ej), as
+  /// remove_edge(h) then split_face(f1, ei, ej) would, but reusing the pair of h and both faces (no
+  /// record is added or removed: nothing grows). ei must be on f1's cycle and ej on f2's, neither
+  /// h, twin(h) nor the half-edge after them (the new edge would share an end with the old one).
+  /// Afterwards h runs origin(ej) -> origin(ei) in f1, whose cycle is ei … prev(ej) h; twin(h) runs
+  /// origin(ei) -> origin(ej) in f2, whose cycle is ej … prev(ei) twin(h). Tags and attributes of
+  /// the pair stay. Throws std::logic_error (nothing changed) otherwise. O(size f1 + size f2).
+  void rotate_edge(HalfedgeId h, HalfedgeId ei, HalfedgeId ej);
   /// Renumbers live records densely (removed ones dropped), keeping relative order and
   /// permuting attributes. O(total size).
   void compact();

@@ -87,7 +87,17 @@ class Rotator {
     RotationStats stats;
     stats.cost_before = stats.cost_after = total_cost();
     if (stats.cost_before == 0) return stats;  // every node has its ideal count (a grid)
-    for (std::uint32_t k = 0; k < d_.halfedge_capacity(); ++k) push(HalfedgeId{k});
+    // A rotation lowers the cost only if one of the six nodes of its hexagon is off its ideal
+    // count (each term of the change is then negative): only the edges of quads with such a
+    // corner are queued, face by face (at 1e6 quads, reading every edge's hexagon cost more
+    // than all the rotations).
+    for (std::uint32_t k = 0; k < d_.face_capacity(); ++k) {
+      const FaceId f{k};
+      if (f == kOuter || d_.is_removed(f)) continue;
+      bool off = false;
+      d_.traverse_face(f, [&](HalfedgeId h) { off = off || irregular(d_.origin(h)); });
+      if (off) d_.traverse_face(f, [&](HalfedgeId h) { push(h); });
+    }
     for (std::size_t i = 0; i < queue_.size(); ++i) {
       const HalfedgeId h = queue_[i];
       queued_[h.idx()] = 0;
@@ -114,6 +124,10 @@ class Rotator {
 
   [[nodiscard]] bool frozen(NodeId n) const { return val_.ideal[n.idx()] == kFrozen; }
   [[nodiscard]] bool interior(NodeId n) const { return val_.boundary[n.idx()] == 0; }
+  /// Whether n has other than its ideal number of quads (frozen nodes: no).
+  [[nodiscard]] bool irregular(NodeId n) const {
+    return !frozen(n) && val_.quads[n.idx()] != val_.ideal[n.idx()];
+  }
 
   void push(HalfedgeId h) {
     if (h.idx() >= queued_.size()) queued_.resize(d_.halfedge_capacity(), 0);
@@ -171,9 +185,7 @@ class Rotator {
     }
     if (best < 0) return false;
     const Option& o = options[best];
-    const FaceId f = d_.face_of(h);
-    d_.remove_edge(h);
-    d_.split_face(f, o.ex, o.ey);
+    d_.rotate_edge(h, o.ex, o.ey);  // in place: the DCEL, reserved to its size, does not grow
     --val_.quads[u.idx()], --val_.quads[v.idx()];
     ++val_.quads[o.x.idx()], ++val_.quads[o.y.idx()];
     for (NodeId n : {u, v, o.x, o.y}) push_around(n);

@@ -338,6 +338,49 @@ TEST(DcelAddFace, GridInRowOrder) {
   for (std::uint32_t f = 0; f < 4; ++f) EXPECT_EQ(d.face_size(F(f)), 4u);
 }
 
+// Two unit squares side by side, (0,1,4,5) and (1,2,3,4), sharing the edge 1-4.
+Dcel two_squares() {
+  Dcel d;
+  for (Point2 p : {Point2{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}) d.add_node(p);
+  const std::vector<NodeId> q1{N(0), N(1), N(4), N(5)}, q2{N(1), N(2), N(3), N(4)};
+  d.add_face(q1);
+  d.add_face(q2);
+  return d;
+}
+
+TEST(DcelRotateEdge, TurnsTheSharedEdgeInPlace) {
+  Dcel d = two_squares();
+  const HalfedgeId h = d.find_halfedge(N(1), N(4));
+  const FaceId f1 = d.face_of(h), f2 = d.face_of(d.twin(h));
+  const std::uint32_t capacity = d.halfedge_capacity();
+  const HalfedgeId ei = d.next(d.next(h)), ej = d.next(d.next(d.twin(h)));  // 5->0, 2->3
+  d.rotate_edge(h, ei, ej);
+  EXPECT_EQ(d.check_invariants(), "");
+  EXPECT_EQ(d.halfedge_capacity(), capacity);
+  EXPECT_EQ(d.num_faces(), 2u);
+  EXPECT_FALSE(d.find_halfedge(N(1), N(4)).valid());
+  EXPECT_EQ(d.find_halfedge(N(2), N(5)), h);
+  EXPECT_EQ(d.face_of(h), f1);
+  EXPECT_EQ(d.face_nodes(f1), (std::vector<NodeId>{N(5), N(0), N(1), N(2)}));
+  EXPECT_EQ(d.face_nodes(f2), (std::vector<NodeId>{N(2), N(3), N(4), N(5)}));
+  EXPECT_EQ(d.degree(N(1)), 2u);
+  EXPECT_EQ(d.degree(N(4)), 2u);
+  EXPECT_EQ(d.degree(N(5)), 3u);
+}
+
+TEST(DcelRotateEdge, RejectsBadArguments) {
+  Dcel d = two_squares();
+  const HalfedgeId h = d.find_halfedge(N(1), N(4)), t = d.twin(h);
+  const HalfedgeId boundary = d.find_halfedge(N(0), N(1));
+  EXPECT_THROW(d.rotate_edge(boundary, d.next(d.next(boundary)), d.next(d.next(t))),
+               std::logic_error);
+  EXPECT_THROW(d.rotate_edge(h, d.next(h), d.next(d.next(t))), std::logic_error);  // shares v
+  EXPECT_THROW(d.rotate_edge(h, d.next(d.next(h)), d.next(t)), std::logic_error);  // shares u
+  EXPECT_THROW(d.rotate_edge(h, d.next(d.next(t)), d.next(d.next(h))), std::logic_error);
+  EXPECT_EQ(d.check_invariants(), "");
+  EXPECT_TRUE(d.find_halfedge(N(1), N(4)).valid());  // nothing changed
+}
+
 TEST(DcelAddFace, DiagonalFirstMakesPinchedNode) {
   // Cells 0 and 3 touch only at the centre node: two boundary gaps there.
   const Dcel d = grid_by_add_face(2, 2, {0, 3, 1, 2});
