@@ -47,10 +47,23 @@ bool is_needle_tip(const Ring& ring, std::size_t i) {
   return cross > 0.0 && std::atan2(cross, dot) * (180.0 / M_PI) < kNeedleDeg;
 }
 
+/// Whether ring vertex i turns by less than 30° (its interior angle between 150° and 210°).
+bool is_nearly_straight(const Ring& ring, std::size_t i) {
+  const std::size_t n = ring.points.size();
+  const Point2 u = ring.points[(i + n - 1) % n], v = ring.points[i], w = ring.points[(i + 1) % n];
+  const double ox = w.x - v.x, oy = w.y - v.y, ix = u.x - v.x, iy = u.y - v.y;
+  const double cross = ox * iy - oy * ix, dot = ox * ix + oy * iy;
+  double deg = std::atan2(cross, dot) * (180.0 / M_PI);
+  if (deg < 0.0) deg += 360.0;
+  return deg > 150.0 && deg < 210.0;
+}
+
 /// Distances from an edge's start of its m − 1 sub-nodes (edge length len): evenly spaced, but
 /// where exactly one end is a needle tip and the edge is the longer side there, the first nodes
-/// from the tip sit at the distances of the shorter side's nodes (spacing s = its length over
-/// its count), so that rungs across the needle meet both sides square (docs/algorithms.md §1).
+/// from the tip sit at the distances from the tip of the shorter side's nodes — its first edge's
+/// (spacing s = its length over its count), then those of the edges after it while that side
+/// runs on nearly straight — so that rungs across the needle meet both sides square
+/// (docs/algorithms.md §1).
 std::vector<double> sub_node_fractions(const Ring& ring, const std::vector<std::uint32_t>& counts,
                                        std::size_t i) {
   const std::size_t n = ring.points.size();
@@ -64,12 +77,42 @@ std::vector<double> sub_node_fractions(const Ring& ring, const std::vector<std::
   const double len = edge_length(ring, i), other = edge_length(ring, partner);
   if (other >= len) return t;  // the shorter side keeps even spacing
   const double s = other / counts[partner];
-  std::uint32_t k = std::min(counts[partner], m - 1);
-  while (k > 0 && (len - k * s) / (m - k) < 0.5 * s) --k;
+  // The shorter side's node distances from the tip: its first edge's, then, while that side
+  // runs on nearly straight (a vertex between 150° and 210°) along evenly spaced edges, theirs.
+  std::vector<double> match;
+  for (std::uint32_t j = 1; j <= counts[partner]; ++j) match.push_back(j * s);
+  const Point2 tip = ring.points[tip_start ? i : (i + 1) % n];
+  const int step = tip_start ? -1 : 1;  // along the shorter side, away from the tip
+  std::size_t far = tip_start ? partner : (partner + 1) % n;  // the shorter edge's far vertex
+  std::size_t edge = partner;
+  while (match.size() < m - 1) {
+    if (!is_nearly_straight(ring, far)) break;
+    edge = (edge + n + step) % n;
+    if (edge == i) break;  // round the whole ring
+    const std::size_t next = tip_start ? edge : (edge + 1) % n;  // the new edge's far vertex
+    if (is_needle_tip(ring, next)) break;  // that edge may be graded from its far end
+    const Point2 a = ring.points[far], b = ring.points[next];
+    const std::uint32_t c = counts[edge];
+    bool rising = true;
+    for (std::uint32_t j = 1; j <= c && rising; ++j) {
+      const double f = double(j) / c;
+      const Point2 q{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+      const double dq = std::hypot(q.x - tip.x, q.y - tip.y);
+      const double last = match.size() > 1 ? match.back() - match[match.size() - 2] : match.back();
+      rising = dq > match.back() + 0.25 * last;  // the distances must keep growing
+      if (rising) match.push_back(dq);
+    }
+    if (!rising) break;
+    far = next;
+  }
+  std::uint32_t k = std::min(std::uint32_t(match.size()), m - 1);
+  auto spacing = [&](std::uint32_t j) { return j == 1 ? match[0] : match[j - 1] - match[j - 2]; };
+  while (k > 0 && (len - match[k - 1]) / (m - k) < 0.5 * spacing(k)) --k;
   if (k == 0) return t;
-  const double rest = (len - k * s) / (m - k);
+  const double rest = (len - match[k - 1]) / (m - k);
   std::vector<double> d(m - 1);
-  for (std::uint32_t j = 1; j < m; ++j) d[j - 1] = j <= k ? j * s : k * s + (j - k) * rest;
+  for (std::uint32_t j = 1; j < m; ++j)
+    d[j - 1] = j <= k ? match[j - 1] : match[k - 1] + (j - k) * rest;
   for (std::uint32_t j = 1; j < m; ++j)
     t[j - 1] = tip_start ? d[j - 1] / len : 1.0 - d[m - 1 - j] / len;
   return t;

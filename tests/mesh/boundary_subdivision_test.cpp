@@ -216,15 +216,16 @@ std::vector<Point2> edge_sub_nodes(const Dcel& d, std::uint32_t e) {
 double distance(const Point2& p, const Point2& q) { return std::hypot(q.x - p.x, q.y - p.y); }
 
 TEST(MakeBoundaryDcel, NeedleSidesGetMatchedDistancesFromTheTip) {
-  // Tip (0, 0) of 8.1°; sides T->P (10, the longer) and Q->T (7.07, the shorter). At a = 1 they
-  // get 10 and 7 sub-edges; the shorter one is even (s = 7.07 / 7), the longer one has its 7
-  // first nodes at the same distances from the tip, then 3 even ones to P.
-  const Polygon p{ring({{0, 0}, {10, 0}, {10, 3}, {7, 1}}), {}};
+  // Tip (0, 0) of 8.1°; sides T->P (10, the longer) and Q->T (7.07, the shorter), which turns by
+  // 45° at Q (225°): the match ends there. At a = 1 the sides get 11 (the parity fix) and 7
+  // sub-edges; the shorter one is even (s = 7.07 / 7), the longer one has its 7 first nodes at
+  // the same distances from the tip, then 4 even ones to P.
+  const Polygon p{ring({{0, 0}, {10, 0}, {10, 5}, {7, 1}}), {}};
   const auto c = subdivide_boundary(p, 1.0);
-  ASSERT_EQ(c.counts[0], (std::vector<std::uint32_t>{10, 3, 4, 7}));
+  ASSERT_EQ(c.counts[0], (std::vector<std::uint32_t>{11, 5, 5, 7}));
   const Dcel d = make_boundary_dcel(p, c);
   const std::vector<Point2> longer = edge_sub_nodes(d, 0), shorter = edge_sub_nodes(d, 3);
-  ASSERT_EQ(longer.size(), 9u);
+  ASSERT_EQ(longer.size(), 10u);
   ASSERT_EQ(shorter.size(), 6u);
   const Point2 tip{0, 0};
   const double s = std::hypot(7.0, 1.0) / 7.0;
@@ -233,9 +234,28 @@ TEST(MakeBoundaryDcel, NeedleSidesGetMatchedDistancesFromTheTip) {
     EXPECT_NEAR(distance(tip, longer[j - 1]), j * s, 1e-12) << j;
   }
   EXPECT_NEAR(distance(tip, longer[6]), 7 * s, 1e-12);
-  const double rest = (10.0 - 7 * s) / 3.0;
+  const double rest = (10.0 - 7 * s) / 4.0;
   EXPECT_NEAR(distance(longer[6], longer[7]), rest, 1e-12);
-  EXPECT_NEAR(distance(longer[8], {10, 0}), rest, 1e-12);
+  EXPECT_NEAR(distance(longer[9], {10, 0}), rest, 1e-12);
+}
+
+TEST(MakeBoundaryDcel, NeedleMatchRunsOnAlongANearlyStraightSide) {
+  // As above, but the shorter side turns by 26° only at Q (206°): the longer side's two last
+  // nodes take the distances from the tip of the first two nodes of the edge after Q (P2 -> Q,
+  // 4 sub-edges, read from Q).
+  const Polygon p{ring({{0, 0}, {10, 0}, {10, 3}, {7, 1}}), {}};
+  const auto c = subdivide_boundary(p, 1.0);
+  ASSERT_EQ(c.counts[0], (std::vector<std::uint32_t>{10, 3, 4, 7}));
+  const Dcel d = make_boundary_dcel(p, c);
+  const std::vector<Point2> longer = edge_sub_nodes(d, 0);
+  ASSERT_EQ(longer.size(), 9u);
+  const Point2 tip{0, 0}, q{7, 1}, p2{10, 3};
+  const double s = std::hypot(7.0, 1.0) / 7.0;
+  for (std::size_t j = 1; j <= 7; ++j) EXPECT_NEAR(distance(tip, longer[j - 1]), j * s, 1e-12);
+  for (std::size_t j = 1; j <= 2; ++j) {
+    const Point2 on{q.x + 0.25 * j * (p2.x - q.x), q.y + 0.25 * j * (p2.y - q.y)};
+    EXPECT_NEAR(distance(tip, longer[6 + j]), distance(tip, on), 1e-12) << j;
+  }
 }
 
 TEST(MakeBoundaryDcel, EdgeBetweenTwoNeedleTipsStaysEven) {
@@ -273,9 +293,10 @@ Polygon spiky_star(int k) {
 TEST(SubdivideBoundary, SpikyStarsMeshWellWithMatchedNeedleSides) {
   // Golden 1st percentile and mean scaled Jacobian at about 1e4 quads (1.5–1.7e4 made). With
   // evenly spaced needle sides they were (0.042, 0.911), (0.093, 0.921), (0.051, 0.886) and
-  // (0.194, 0.924): long thin quads slanted across the needles.
+  // (0.194, 0.924): long thin quads slanted across the needles; matching the first edges alone
+  // gave (0.441, 0.963), (0.595, 0.960), (0.543, 0.958), (0.548, 0.959).
   const double golden[][2] = {
-      {0.4410, 0.9633}, {0.5954, 0.9599}, {0.5431, 0.9575}, {0.5483, 0.9587}};
+      {0.5767, 0.9664}, {0.6690, 0.9640}, {0.5607, 0.9618}, {0.5333, 0.9616}};
   for (int k = 0; k < 4; ++k) {
     const Polygon p = spiky_star(k);
     MeshOptions options;
