@@ -33,13 +33,39 @@ TEST(MeshCommand, WritesMshWithStats) {
   for (const char* key :
        {"nodes", "sj_mean", "sj_p01", "eta_min", "eta_mean", "angle_min", "angle_max", "seconds"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* stage :
-       {"total", "subdivide_boundary", "decompose_convex", "split_faces", "fill_faces", "export"})
+  for (const char* stage : {"total", "subdivide_boundary", "decompose_convex", "split_faces",
+                            "fill_faces", "rotate_edges", "smooth", "export"})
     EXPECT_TRUE(j["seconds"].contains(stage)) << stage;
   // The independent checker agrees.
   const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " '" + out +
                           "' '" + kLshape + "' > /dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+TEST(MeshCommand, NoRotateSkipsTheRotationsStage) {
+  // randstar200 at 1e3 quads: the rotations change the mesh there (higher mean SJ with them).
+  const std::string poly = QUADRA_TEST_DATA_DIR "/randstar200.poly.txt";
+  const std::string with = temp("rot.msh"), without = temp("norot.msh");
+  const std::string with_stats = temp("rot.json"), without_stats = temp("norot.json");
+  ASSERT_EQ(run_quadra("mesh '" + poly + "' -a 0.02 -o '" + with + "' --stats '" + with_stats + "'")
+                .status,
+            0);
+  const auto r = run_quadra("mesh '" + poly + "' -a 0.02 -o '" + without +
+                            "' --no-rotate --stats '" + without_stats + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto a = nlohmann::json::parse(slurp(with_stats)),
+             b = nlohmann::json::parse(slurp(without_stats));
+  EXPECT_TRUE(a["seconds"].contains("rotate_edges"));
+  EXPECT_FALSE(b["seconds"].contains("rotate_edges"));
+  EXPECT_EQ(a["quads"], b["quads"]);
+  EXPECT_NE(slurp(with), slurp(without));
+  EXPECT_GT(a["sj_mean"].get<double>(), b["sj_mean"].get<double>());
+  EXPECT_LT(a["irregular_fraction"].get<double>(), b["irregular_fraction"].get<double>());
+  // Not an option of the other methods.
+  const auto t = run_quadra("mesh '" + poly + "' -a 0.02 -o '" + temp("tm.msh") +
+                            "' --method tri-merge --no-rotate");
+  EXPECT_NE(t.status, 0);
+  EXPECT_NE(t.err.find("--no-rotate"), std::string::npos) << t.err;
 }
 
 TEST(MeshCommand, EveryPictureAndVtkFormat) {
