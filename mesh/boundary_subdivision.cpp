@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -38,23 +39,24 @@ std::uint32_t ordinary_count(double length, double a) {
   return std::uint32_t(std::max(1.0, std::round(length / a)));
 }
 
-/// Whether ring vertex i is a needle tip: a convex corner sharper than kNeedleDeg.
-bool is_needle_tip(const Ring& ring, std::size_t i) {
+/// Interior angle of ring vertex i in degrees, in [0, 360) (the domain is on the ring's left).
+double interior_degrees(const Ring& ring, std::size_t i) {
   const std::size_t n = ring.points.size();
   const Point2 u = ring.points[(i + n - 1) % n], v = ring.points[i], w = ring.points[(i + 1) % n];
   const double ox = w.x - v.x, oy = w.y - v.y, ix = u.x - v.x, iy = u.y - v.y;
-  const double cross = ox * iy - oy * ix, dot = ox * ix + oy * iy;
-  return cross > 0.0 && std::atan2(cross, dot) * (180.0 / M_PI) < kNeedleDeg;
+  const double deg = std::atan2(ox * iy - oy * ix, ox * ix + oy * iy) * (180.0 / std::numbers::pi);
+  return deg < 0.0 ? deg + 360.0 : deg;
+}
+
+/// Whether ring vertex i is a needle tip: a convex corner sharper than kNeedleDeg.
+bool is_needle_tip(const Ring& ring, std::size_t i) {
+  const double deg = interior_degrees(ring, i);
+  return deg > 0.0 && deg < kNeedleDeg;
 }
 
 /// Whether ring vertex i turns by less than 30° (its interior angle between 150° and 210°).
 bool is_nearly_straight(const Ring& ring, std::size_t i) {
-  const std::size_t n = ring.points.size();
-  const Point2 u = ring.points[(i + n - 1) % n], v = ring.points[i], w = ring.points[(i + 1) % n];
-  const double ox = w.x - v.x, oy = w.y - v.y, ix = u.x - v.x, iy = u.y - v.y;
-  const double cross = ox * iy - oy * ix, dot = ox * ix + oy * iy;
-  double deg = std::atan2(cross, dot) * (180.0 / M_PI);
-  if (deg < 0.0) deg += 360.0;
+  const double deg = interior_degrees(ring, i);
   return deg > 150.0 && deg < 210.0;
 }
 
@@ -88,7 +90,7 @@ std::vector<double> sub_node_fractions(const Ring& ring, const std::vector<std::
   while (match.size() < m - 1) {
     if (!is_nearly_straight(ring, far)) break;
     edge = (edge + n + step) % n;
-    if (edge == i) break;  // round the whole ring
+    if (edge == i) break;                                        // round the whole ring
     const std::size_t next = tip_start ? edge : (edge + 1) % n;  // the new edge's far vertex
     if (is_needle_tip(ring, next)) break;  // that edge may be graded from its far end
     const Point2 a = ring.points[far], b = ring.points[next];
