@@ -19,9 +19,10 @@ struct RotationStats {
 /// boundary node of interior angle θ: the edge shared by two quads is replaced by one of the two
 /// other diagonals of their hexagon when both new quads are strictly convex (exact orientation of
 /// every corner), their worst scaled Jacobian is at least the old pair's, and the cost drops.
-/// The cost is a non-negative integer that every rotation lowers, so the loop ends; edges are
-/// visited in id order, then those of each changed hexagon again (deterministic). Boundary
-/// edges, nodes and all positions stay. Input/Output: an all-quad dcel (removed records may
+/// The cost is a non-negative integer that every rotation lowers, so the loop ends; the edges of
+/// quads with a corner off its ideal count are visited face by face in id order, then those at
+/// the four nodes of each rotation again (a queue: deterministic). Boundary edges, nodes and all
+/// positions stay; records are reused in place (Dcel::rotate_edge). Input/Output: an all-quad dcel (removed records may
 /// remain, as after remove_edge). Output: counts and costs.
 RotationStats rotate_edges(Dcel& dcel);
 
