@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -15,6 +14,7 @@
 #include "geometry/validate.hpp"
 #include "mesh/chord.hpp"
 #include "mesh/needle_ladder.hpp"
+#include "mesh/splitting_cost.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -42,10 +42,7 @@ std::uint32_t ordinary_count(double length, double a) {
 /// Interior angle of ring vertex i in degrees, in [0, 360) (the domain is on the ring's left).
 double interior_degrees(const Ring& ring, std::size_t i) {
   const std::size_t n = ring.points.size();
-  const Point2 u = ring.points[(i + n - 1) % n], v = ring.points[i], w = ring.points[(i + 1) % n];
-  const double ox = w.x - v.x, oy = w.y - v.y, ix = u.x - v.x, iy = u.y - v.y;
-  const double deg = std::atan2(ox * iy - oy * ix, ox * ix + oy * iy) * (180.0 / std::numbers::pi);
-  return deg < 0.0 ? deg + 360.0 : deg;
+  return corner_angle_deg({ring.points[(i + n - 1) % n], ring.points[i], ring.points[(i + 1) % n]});
 }
 
 /// Whether ring vertex i is a needle tip: a convex corner sharper than kNeedleDeg.

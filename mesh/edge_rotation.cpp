@@ -7,14 +7,15 @@
 // side), rotations spread its quads over the neighbours, which smoothing then opens up.
 #include "mesh/edge_rotation.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <vector>
 
 #include "geometry/predicates.hpp"
 #include "mesh/fill_plan.hpp"
+#include "mesh/splitting_cost.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -58,11 +59,8 @@ Valences valences(const Dcel& d) {
       v.ideal[k] = kFrozen;
       continue;
     }
-    const Point2 p = d.point(NodeId{k}), w = d.point(next[k]), u = d.point(prev[k]);
-    const double ox = w.x - p.x, oy = w.y - p.y, ix = u.x - p.x, iy = u.y - p.y;
-    double theta = std::atan2(ox * iy - oy * ix, ox * ix + oy * iy);
-    if (theta <= 0.0) theta += 2.0 * std::numbers::pi;
-    v.ideal[k] = std::max(1, int(std::lround(theta / (0.5 * std::numbers::pi))));
+    const double deg = corner_angle_deg({d.point(prev[k]), d.point(NodeId{k}), d.point(next[k])});
+    v.ideal[k] = std::max(1, int(std::lround(deg / 90.0)));
   }
   return v;
 }
@@ -86,7 +84,8 @@ class Rotator {
   RotationStats run() {
     RotationStats stats;
     stats.cost_before = stats.cost_after = total_cost();
-    if (stats.cost_before == 0) return stats;  // every node has its ideal count (a grid)
+    if (stats.cost_before == 0) return stats;   // every node has its ideal count (a grid)
+    queued_.assign(d_.halfedge_capacity(), 0);  // rotate_edge adds no half-edge
     // A rotation lowers the cost only if one of the six nodes of its hexagon is off its ideal
     // count (each term of the change is then negative): only the edges of quads with such a
     // corner are queued, face by face (at 1e6 quads, reading every edge's hexagon cost more
@@ -130,11 +129,9 @@ class Rotator {
   }
 
   void push(HalfedgeId h) {
-    if (h.idx() >= queued_.size()) queued_.resize(d_.halfedge_capacity(), 0);
     if (d_.is_removed(h) || d_.is_boundary(h)) return;
     const HalfedgeId t = d_.twin(h);
     const HalfedgeId key = h.idx() < t.idx() ? h : t;  // one entry per edge
-    if (key.idx() >= queued_.size()) queued_.resize(d_.halfedge_capacity(), 0);
     if (queued_[key.idx()]) return;
     queued_[key.idx()] = 1;
     queue_.push_back(key);

@@ -67,9 +67,9 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_edges(const Dcel& 
 }
 
 TEST(EdgeRotation, AGridIsLeftAlone) {
-  const auto square =
-      geometry::validate(geometry::RawPolygon{"<square>", {{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}}})
-          .polygon;
+  geometry::RawRing ring;
+  ring.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const auto square = geometry::validate(geometry::RawPolygon{"<square>", {ring}}).polygon;
   Dcel d = filled(square, 0.1);
   const std::uint32_t edges = d.num_edges();
   const RotationStats s = rotate_edges(d);

@@ -43,27 +43,26 @@ TEST(StageObserver, CalledOncePerStageInOrder) {
   EXPECT_EQ(started.back(), "export");
 }
 
-TEST(StageObserver, NoSmoothStageWhenSmoothingIsOff) {
+/// The stages observed when meshing star5 at a = 0.05 with rotation and smoothing as given.
+std::vector<std::string> stages_seen(bool rotate, bool smooth) {
   MeshOptions options;
   options.size = 0.05;
-  options.smooth = false;
+  options.rotate = rotate;
+  options.smooth = smooth;
   std::vector<std::string> seen;
-  const Dcel dcel =
-      mesh_polygon_dcel(star5(), options, nullptr, {},
-                        [&](const char* stage, const Dcel&) { seen.emplace_back(stage); });
-  EXPECT_EQ(seen, std::vector<std::string>(kStages.begin(), kStages.end() - 1));
+  (void)mesh_polygon_dcel(star5(), options, nullptr, {},
+                          [&](const char* stage, const Dcel&) { seen.emplace_back(stage); });
+  return seen;
+}
+
+TEST(StageObserver, NoSmoothStageWhenSmoothingIsOff) {
+  EXPECT_EQ(stages_seen(true, false), std::vector<std::string>(kStages.begin(), kStages.end() - 1));
 }
 
 TEST(StageObserver, NoRotationStageWhenRotationIsOff) {
-  MeshOptions options;
-  options.size = 0.05;
-  options.rotate = false;
-  std::vector<std::string> seen;
-  const Dcel dcel =
-      mesh_polygon_dcel(star5(), options, nullptr, {},
-                        [&](const char* stage, const Dcel&) { seen.emplace_back(stage); });
-  EXPECT_EQ(seen, (std::vector<std::string>{"subdivide_boundary", "decompose_convex", "split_faces",
-                                            "fill_faces", "smooth"}));
+  EXPECT_EQ(stages_seen(false, true),
+            (std::vector<std::string>{"subdivide_boundary", "decompose_convex", "split_faces",
+                                      "fill_faces", "smooth"}));
 }
 
 TEST(StageObserver, SameMeshWithAndWithoutObserver) {
