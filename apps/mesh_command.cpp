@@ -39,6 +39,7 @@ struct MeshArgs {
   std::string output;
   std::string weights;
   bool no_rotate = false;
+  bool no_layers = false;  ///< --no-layers: no graded layers around dense holes
   bool no_smooth = false;
   int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
   int threads = 0;  ///< --threads N: threads of split and fill planning, smoothing (0: all cores)
@@ -204,6 +205,7 @@ int run_mesh(const MeshArgs& args) {
   options.size = args.size;
   options.weights = parse_weights(args.weights);
   options.rotate = !args.no_rotate;
+  options.layers = !args.no_layers;
   options.smooth = !args.no_smooth;
   if (args.smooth_iterations < 0)
     throw geometry::InputError("--smooth-iterations: must be >= 0, got " +
@@ -242,6 +244,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->output, "Output: .msh, .vtu, .svg, .png or .pdf")
       ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
+  cmd->add_flag("--no-layers", args->no_layers,
+                "Skip the graded layers of quads around holes subdivided much finer than a");
   cmd->add_flag("--no-rotate", args->no_rotate,
                 "Skip the edge rotations that even node valences before smoothing");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");
@@ -281,7 +285,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       if (cmd->count(tri_merge_only) > 0 && args->method != "tri-merge")
         throw CLI::ValidationError(tri_merge_only, "applies to --method tri-merge only");
     if (args->method != "direct")
-      for (const char* direct_only : {"--weights", "--no-rotate", "--no-smooth",
+      for (const char* direct_only : {"--weights", "--no-layers", "--no-rotate", "--no-smooth",
                                       "--smooth-iterations", "--color-quality", "--stages"})
         if (cmd->count(direct_only) > 0)
           throw CLI::ValidationError(direct_only, "applies to --method direct only");

@@ -18,6 +18,7 @@
 #include "geometry/polygon_measures.hpp"
 #include "geometry/precision.hpp"
 #include "geometry/validate.hpp"
+#include "mesh/boundary_layers.hpp"
 #include "mesh/boundary_subdivision.hpp"
 #include "mesh/chord.hpp"
 #include "mesh/convex_decomposition.hpp"
@@ -314,6 +315,9 @@ Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, St
   Dcel dcel;
   stage(times, on_stage, observer, dcel, "subdivide_boundary",
         [&] { dcel = make_boundary_dcel(polygon, plan_boundary(polygon, options.size)); });
+  if (options.layers)
+    stage(times, on_stage, observer, dcel, "add_boundary_layers",
+          [&] { (void)add_boundary_layers(dcel, options.size); });
   stage(times, on_stage, observer, dcel, "decompose_convex",
         [&] { decompose_convex(dcel, options); });
   stage(times, on_stage, observer, dcel, "split_faces", [&] { split_faces(dcel, options); });

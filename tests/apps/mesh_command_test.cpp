@@ -33,8 +33,9 @@ TEST(MeshCommand, WritesMshWithStats) {
   for (const char* key :
        {"nodes", "sj_mean", "sj_p01", "eta_min", "eta_mean", "angle_min", "angle_max", "seconds"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* stage : {"total", "subdivide_boundary", "decompose_convex", "split_faces",
-                            "fill_faces", "rotate_edges", "smooth", "export"})
+  for (const char* stage :
+       {"total", "subdivide_boundary", "add_boundary_layers", "decompose_convex", "split_faces",
+        "fill_faces", "rotate_edges", "smooth", "export"})
     EXPECT_TRUE(j["seconds"].contains(stage)) << stage;
   // The independent checker agrees.
   const std::string cmd = std::string(QUADRA_PYTHON3) + " " + QUADRA_MESHCHECK + " '" + out +

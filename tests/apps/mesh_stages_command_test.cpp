@@ -16,15 +16,19 @@ using quadra::test::slurp;
 namespace fs = std::filesystem;
 
 const std::string kStar = QUADRA_TEST_DATA_DIR "/star5.poly.txt";
-const std::vector<std::string> kFiles = {"1-subdivide_boundary", "2-decompose_convex",
-                                         "3-split_faces",        "4-fill_faces",
-                                         "5-rotate_edges",       "6-smooth"};
+const std::vector<std::string> kFiles = {"1-subdivide_boundary",
+                                         "2-add_boundary_layers",
+                                         "3-decompose_convex",
+                                         "4-split_faces",
+                                         "5-fill_faces",
+                                         "6-rotate_edges",
+                                         "7-smooth"};
 
 fs::path temp(const std::string& name) {
   return fs::path(::testing::TempDir()) / ("quadra_stages_" + name);
 }
 
-TEST(MeshStagesCommand, WritesFivePngPictures) {
+TEST(MeshStagesCommand, WritesAPngPicturePerStage) {
   const fs::path dir = temp("png") / "nested";  // made with its parents
   fs::remove_all(temp("png"));
   const std::string out = (temp("png_mesh.msh")).string();
@@ -49,7 +53,7 @@ TEST(MeshStagesCommand, WritesFivePngPictures) {
   }
 }
 
-TEST(MeshStagesCommand, SvgFormatAndNoSmoothWritesFive) {
+TEST(MeshStagesCommand, SvgFormatAndNoSmoothWritesAllButTheLast) {
   const fs::path dir = temp("svg");
   fs::remove_all(dir);
   const std::string out = temp("svg_mesh.msh").string();
@@ -58,7 +62,7 @@ TEST(MeshStagesCommand, SvgFormatAndNoSmoothWritesFive) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (std::size_t i = 0; i < kFiles.size(); ++i) {
     const fs::path svg = dir / (kFiles[i] + ".svg");
-    EXPECT_EQ(fs::exists(svg), i < 5) << svg;  // no smoothing, no picture of it
+    EXPECT_EQ(fs::exists(svg), i + 1 < kFiles.size()) << svg;  // no smoothing, no picture of it
     if (fs::exists(svg)) {
       EXPECT_NE(slurp(svg.string()).find("<svg"), std::string::npos);
     }

@@ -29,11 +29,13 @@ geometry::Polygon square_around_dense_hole() {
   return geometry::validate(geometry::RawPolygon{"<dense hole>", {outer, hole}}).polygon;
 }
 
-/// The fill's mesh (no rotation, no smoothing) at element size a.
+/// The fill's mesh (no rotation, no smoothing) at element size a, without boundary layers (they
+/// would grade the dense hole and leave no fan to rotate).
 Dcel filled(const geometry::Polygon& polygon, double a) {
   MeshOptions options;
   options.size = a;
   options.threads = 1;
+  options.layers = false;
   options.rotate = false;
   options.smooth = false;
   return mesh_polygon_dcel(polygon, options);
@@ -101,6 +103,7 @@ TEST(EdgeRotation, TheSmoothedMeshIsBetterForIt) {
   MeshOptions options;
   options.size = 0.5;
   options.threads = 1;
+  options.layers = false;  // the fans of the decomposition, not the layers' grading
   const QualityReport with = mesh_quality(mesh_polygon(p, options).mesh);
   options.rotate = false;
   const QualityReport without = mesh_quality(mesh_polygon(p, options).mesh);

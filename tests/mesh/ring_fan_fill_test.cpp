@@ -76,6 +76,7 @@ TEST(RingFanFill, DenseAnnulusKeepsItsMesh) {
   options.size = 0.4;
   options.threads = 1;
   options.rotate = false;  // the fill's mesh, as recorded
+  options.layers = false;  // (the layers would grade both rings: no fan faces to fill)
   const QualityReport q = mesh_quality(mesh_polygon(polygon, options).mesh);
   EXPECT_EQ(q.invalid, 0u);
   EXPECT_EQ(q.quads, 30091u);

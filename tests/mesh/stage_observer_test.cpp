@@ -18,8 +18,13 @@ geometry::Polygon star5() {
       .polygon;
 }
 
-const std::vector<std::string> kStages = {"subdivide_boundary", "decompose_convex", "split_faces",
-                                          "fill_faces",         "rotate_edges",     "smooth"};
+const std::vector<std::string> kStages = {"subdivide_boundary",
+                                          "add_boundary_layers",
+                                          "decompose_convex",
+                                          "split_faces",
+                                          "fill_faces",
+                                          "rotate_edges",
+                                          "smooth"};
 
 TEST(StageObserver, CalledOncePerStageInOrder) {
   MeshOptions options;
@@ -36,17 +41,19 @@ TEST(StageObserver, CalledOncePerStageInOrder) {
         EXPECT_EQ(started.back(), stage);
       });
   EXPECT_EQ(seen, kStages);
-  ASSERT_EQ(faces.size(), 6u);
+  ASSERT_EQ(faces.size(), kStages.size());
   EXPECT_EQ(faces.front(), 1u);                       // the subdivided boundary: one face
+  EXPECT_EQ(faces[1], 1u);                            // star5's boundary is not dense: no layer
   EXPECT_EQ(faces.back(), result.mesh.quads.size());  // what smoothing left is what is exported
   // Only the stages are observed, not the export.
   EXPECT_EQ(started.back(), "export");
 }
 
 /// The stages observed when meshing star5 at a = 0.05 with rotation and smoothing as given.
-std::vector<std::string> stages_seen(bool rotate, bool smooth) {
+std::vector<std::string> stages_seen(bool rotate, bool smooth, bool layers = true) {
   MeshOptions options;
   options.size = 0.05;
+  options.layers = layers;
   options.rotate = rotate;
   options.smooth = smooth;
   std::vector<std::string> seen;
@@ -61,8 +68,14 @@ TEST(StageObserver, NoSmoothStageWhenSmoothingIsOff) {
 
 TEST(StageObserver, NoRotationStageWhenRotationIsOff) {
   EXPECT_EQ(stages_seen(false, true),
+            (std::vector<std::string>{"subdivide_boundary", "add_boundary_layers",
+                                      "decompose_convex", "split_faces", "fill_faces", "smooth"}));
+}
+
+TEST(StageObserver, NoLayersStageWhenLayersAreOff) {
+  EXPECT_EQ(stages_seen(true, true, false),
             (std::vector<std::string>{"subdivide_boundary", "decompose_convex", "split_faces",
-                                      "fill_faces", "smooth"}));
+                                      "fill_faces", "rotate_edges", "smooth"}));
 }
 
 TEST(StageObserver, SameMeshWithAndWithoutObserver) {
@@ -72,7 +85,7 @@ TEST(StageObserver, SameMeshWithAndWithoutObserver) {
   int calls = 0;
   const MeshResult observed =
       mesh_polygon(star5(), options, {}, [&](const char*, const Dcel&) { ++calls; });
-  EXPECT_EQ(calls, 6);
+  EXPECT_EQ(calls, int(kStages.size()));
   ASSERT_EQ(plain.mesh.nodes.size(), observed.mesh.nodes.size());
   EXPECT_EQ(plain.mesh.quads, observed.mesh.quads);
   for (std::size_t i = 0; i < plain.mesh.nodes.size(); ++i) {

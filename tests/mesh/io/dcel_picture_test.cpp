@@ -164,7 +164,7 @@ TEST(DcelPicture, EveryStageOfARealRunWithAHole) {
         write_dcel_picture(png, dcel, stage);
         EXPECT_EQ(decode_png(png).width, 1040) << stage;
       });
-  ASSERT_EQ(counts.size(), 6u);
+  ASSERT_EQ(counts.size(), 7u);
   std::size_t vertices = polygon.outer.points.size();
   for (const auto& h : polygon.holes) vertices += h.points.size();
   // Stage 1: one face (holes as inner cycles), every input vertex found, no interior node.
@@ -174,14 +174,17 @@ TEST(DcelPicture, EveryStageOfARealRunWithAHole) {
   EXPECT_EQ(counts[0].interior_nodes, 0u);
   // Input vertices stay; after the fill every face is a quad.
   for (const auto& c : counts) EXPECT_EQ(c.input_vertices, vertices);
-  for (std::size_t s = 3; s < 6; ++s) {
+  // Stage 2: no hole of two_holes is dense at a = 0.1, so no layer: the same single face.
+  EXPECT_EQ(names[1], "add_boundary_layers");
+  EXPECT_EQ(counts[1].faces, 1u);
+  for (std::size_t s = 4; s < 7; ++s) {
     EXPECT_EQ(counts[s].quad_faces, counts[s].faces) << names[s];
     EXPECT_GT(counts[s].interior_nodes, 0u) << names[s];
   }
-  EXPECT_GE(counts[1].faces, 2u);  // the holes are bridged, reflex corners resolved
-  EXPECT_GE(counts[2].faces, counts[1].faces);
-  EXPECT_EQ(counts[4].faces, counts[3].faces);  // rotations keep the quad count
-  EXPECT_EQ(counts[5].faces, done.num_faces());
+  EXPECT_GE(counts[2].faces, 2u);  // the holes are bridged, reflex corners resolved
+  EXPECT_GE(counts[3].faces, counts[2].faces);
+  EXPECT_EQ(counts[5].faces, counts[4].faces);  // rotations keep the quad count
+  EXPECT_EQ(counts[6].faces, done.num_faces());
 }
 
 TEST(DcelPicture, UnknownExtensionAndUnwritablePathAreInputErrors) {

@@ -1,0 +1,495 @@
+// Stage 2: graded boundary layers along densely subdivided rings (docs/algorithms.md §1b).
+//
+// A lake outline sampled at a spacing h far below a leaves the decomposition hundreds of nearly
+// flat reflex nodes, each resolved by its own chord, and the chords fan out from a few coarse
+// nodes: thin quads all around the lake (docs/robustness.md, "Why the dense fans come from the
+// decomposition"). Here such a ring gets layers first: each layer joins the ring to an offset
+// ring with half the nodes where it can (the 2-to-1 transition: five quads over four sub-edges,
+// two nodes inside), so the spacing grows h, 2h, 4h, ... and the decomposition sees a ring
+// spaced near a.
+//
+// Construction of one layer on a ring r_0 … r_{N−1} (the domain on the left of r_i → r_{i+1}):
+//  * cells: greedily from r_0, four sub-edges make a pair if together at most 2·kMaxCellSpan·a
+//    long and turning by at most kMaxCellTurnDeg at each inner node, else one sub-edge is a plain
+//    cell; a pair becomes five quads with two new outer nodes (the 2-to-1 transition of
+//    kPairTemplate), a plain cell one quad with one, so N and the new count K have the same
+//    parity (N − K = 2 × the pairs) and the domain's boundary stays even;
+//  * places: a template node u sub-edges along the ring and v local spacings (the mean of the
+//    four sub-edges around) off it, along the sum of the four sub-edges' left normals;
+//  * checks, all or nothing for the layer (LayerSet, build_layer); then the next layer starts
+//    from the new ring, while its mean spacing is below kDenseShare·a.
+// The layers are kept as point lists until every ring is done, and the dcel is rebuilt once:
+// the rings with each layered ring's outermost layer ring in its place, then the layers' quads
+// by add_face, the original sub-edges given back their tags and attributes.
+#include "mesh/boundary_layers.hpp"
+
+#include <algorithm>
+#include <array>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <cmath>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "geometry/predicates.hpp"
+#include "mesh/boundary_subdivision.hpp"
+#include "mesh/chord.hpp"
+#include "mesh/visibility.hpp"
+
+namespace quadra::mesh {
+
+namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using BBox = bg::model::box<BPoint>;
+
+/// A hole is layered while its mean sub-edge is below this share of a: above it the spacing is
+/// within a factor 2.5 of a, which the decomposition's chords grade on their own.
+constexpr double kDenseShare = 0.55;
+/// A 3:1 cell's three sub-edges are together at most this many a long.
+constexpr double kMaxCellSpan = 1.25;
+/// ... and turn by at most this at each of its two inner nodes (degrees).
+constexpr double kMaxCellTurnDeg = 40.0;
+/// A layer's outer edges keep this share of their cells' width from every other edge.
+constexpr double kClearance = 1.0 / 3.0;
+/// A layer must turn at least this share of its ring's sub-edges into 3:1 cells (else the ring
+/// is too jagged or already near a, and the layer would add quads for little coarsening).
+constexpr double kMinMergedShare = 0.5;
+/// A layer's outer ring has at least this many nodes (a smaller ring is left to the
+/// decomposition, which meshes a hole a few a around without fans).
+constexpr std::size_t kMinStations = 6;
+/// Most layers around one hole (9 layers coarsen 3^9 ≈ 2e4 times).
+constexpr int kMaxLayers = 9;
+
+Point2 sub(Point2 p, Point2 q) { return {p.x - q.x, p.y - q.y}; }
+double length(Point2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
+
+/// A layer's points and quads; point ids index LayerSet::points.
+struct Layer {
+  std::vector<std::array<std::uint32_t, 4>> quads;  ///< counter-clockwise
+  std::vector<std::uint32_t> outer;                 ///< the new ring, the domain on its left
+};
+
+/// A segment between two layer points, for the crossing tests.
+struct Segment {
+  std::uint32_t p, q;
+};
+
+/// Distance between the segments [a, b] and [c, d] (doubles), 0 if they cross.
+double segment_distance(Point2 a, Point2 b, Point2 c, Point2 d) {
+  auto point_segment = [](Point2 p, Point2 s, Point2 t) {
+    const Point2 st = sub(t, s), sp = sub(p, s);
+    const double len2 = st.x * st.x + st.y * st.y;
+    const double u = len2 > 0.0 ? std::clamp((sp.x * st.x + sp.y * st.y) / len2, 0.0, 1.0) : 0.0;
+    return length(sub(p, {s.x + u * st.x, s.y + u * st.y}));
+  };
+  if (geometry::segments_intersect(a, b, c, d)) return 0.0;
+  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b),
+                   point_segment(d, a, b)});
+}
+
+BBox box_of(Point2 p, Point2 q, double grow = 0.0) {
+  return {{std::min(p.x, q.x) - grow, std::min(p.y, q.y) - grow},
+          {std::max(p.x, q.x) + grow, std::max(p.y, q.y) + grow}};
+}
+
+/// Every point and accepted segment of all layers built so far (over all holes), with an rtree
+/// of the segments; points [0, mesh_nodes) are the dcel's nodes (same ids).
+class LayerSet {
+ public:
+  LayerSet(const Dcel& dcel) : dcel_(dcel), index_(dcel) {
+    for (std::uint32_t n = 0; n < dcel.node_capacity(); ++n)
+      points.push_back(dcel.point(NodeId{n}));
+  }
+
+  std::vector<Point2> points;
+
+  [[nodiscard]] std::uint32_t add_point(Point2 p) {
+    points.push_back(p);
+    return std::uint32_t(points.size() - 1);
+  }
+
+  /// The dcel node of point id k, or an invalid id for a layer point.
+  [[nodiscard]] NodeId node_of(std::uint32_t k) const {
+    return k < dcel_.node_capacity() ? NodeId{k} : NodeId{};
+  }
+
+  /// Whether segment s meets no dcel edge and no accepted segment, except at its own ends
+  /// (exact), and, with clearance > 0, keeps that distance from every edge and accepted segment
+  /// not sharing an end with it.
+  [[nodiscard]] bool clear(const Segment& s, double clearance) const {
+    const Point2 p = points[s.p], q = points[s.q];
+    const NodeId np = node_of(s.p), nq = node_of(s.q);
+    if (!index_.segment_clear(p, q, np, nq)) return false;
+    if (clearance > 0.0 && !index_.segment_has_clearance(p, q, np, nq, clearance)) return false;
+    for (auto it = tree_.qbegin(bgi::intersects(box_of(p, q, clearance))); it != tree_.qend();
+         ++it) {
+      const Segment& o = segments_[it->second];
+      if (o.p == s.p || o.p == s.q || o.q == s.p || o.q == s.q) continue;
+      const Point2 a = points[o.p], b = points[o.q];
+      if (geometry::segments_intersect(p, q, a, b)) return false;
+      if (clearance > 0.0 && segment_distance(p, q, a, b) < clearance) return false;
+    }
+    return true;
+  }
+
+  /// Accepts segments into the set (the tests of later layers see them).
+  void accept(const std::vector<Segment>& segs) {
+    for (const Segment& s : segs) {
+      tree_.insert({box_of(points[s.p], points[s.q]), std::uint32_t(segments_.size())});
+      segments_.push_back(s);
+    }
+  }
+
+ private:
+  const Dcel& dcel_;
+  EdgeIndex index_;
+  std::vector<Segment> segments_;
+  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree_;
+};
+
+/// Turn at r_i between the sub-edges r_{i−1} r_i and r_i r_{i+1}, degrees in [0, 180].
+double turn_deg(const std::vector<Point2>& pts, const std::vector<std::uint32_t>& ring,
+                std::size_t i) {
+  const std::size_t n = ring.size();
+  const Point2 u = sub(pts[ring[i]], pts[ring[(i + n - 1) % n]]);
+  const Point2 v = sub(pts[ring[(i + 1) % n]], pts[ring[i]]);
+  return std::abs(std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y)) * 180.0 /
+         std::numbers::pi;
+}
+
+/// A cell of a layer: one sub-edge of the ring (one quad) or four (a pair: the 2-to-1
+/// transition of five quads, kPairTemplate).
+struct Cell {
+  std::uint32_t first, count;
+};
+
+/// The cells of one layer on `ring`, greedily from position 0: a pair where its four sub-edges
+/// span at most 2·kMaxCellSpan·a and turn by at most kMaxCellTurnDeg at each inner node.
+std::vector<Cell> group_cells(const std::vector<Point2>& pts,
+                              const std::vector<std::uint32_t>& ring, double a) {
+  const std::uint32_t n = std::uint32_t(ring.size());
+  auto edge = [&](std::uint32_t i) { return length(sub(pts[ring[(i + 1) % n]], pts[ring[i]])); };
+  std::vector<Cell> cells;
+  for (std::uint32_t i = 0; i < n;) {
+    bool pair = i + 4 <= n;
+    double sum = 0.0;
+    for (std::uint32_t k = 0; pair && k < 4; ++k) {
+      sum += edge(i + k);
+      pair = sum <= 2.0 * kMaxCellSpan * a &&
+             (k == 0 || turn_deg(pts, ring, i + k) <= kMaxCellTurnDeg);
+    }
+    cells.push_back({i, pair ? 4u : 1u});
+    i += pair ? 4 : 1;
+  }
+  return cells;
+}
+
+/// Unit direction of the new nodes at ring position i: the normalised sum of the left normals
+/// of the four sub-edges around it (each as long as its sub-edge).
+Point2 layer_direction(const std::vector<Point2>& pts, const std::vector<std::uint32_t>& ring,
+                       std::size_t i) {
+  const std::size_t n = ring.size();
+  Point2 sum{0.0, 0.0};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t e = (i + n - 2 + k) % n;  // sub-edges i−2 … i+1
+    const Point2 d = sub(pts[ring[(e + 1) % n]], pts[ring[e]]);
+    sum.x -= d.y, sum.y += d.x;
+  }
+  const double len = length(sum);
+  return len > 0.0 ? Point2{sum.x / len, sum.y / len} : Point2{0.0, 0.0};
+}
+
+/// Mean length of the four sub-edges around ring position i.
+double local_spacing(const std::vector<Point2>& pts, const std::vector<std::uint32_t>& ring,
+                     std::size_t i) {
+  const std::size_t n = ring.size();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t e = (i + n - 2 + k) % n;
+    sum += length(sub(pts[ring[(e + 1) % n]], pts[ring[e]]));
+  }
+  return sum / 4.0;
+}
+
+/// A node of the pair template: u sub-edges along the ring from the pair's first node, v local
+/// spacings off it.
+struct TemplateNode {
+  double u, v;
+};
+
+/// The pair template's new nodes s0, m1, m2, s1 over the sub-edges r0 … r4 (s0 and s1 on the
+/// layer's outer ring, the next cell's first station closing it): quads (r0 r1 m1 s0),
+/// (r1 r2 m2 m1), (r2 r3 s1 m2), (m1 m2 s1 s0), (r3 r4 s2 s1). The places maximise the least
+/// scaled Jacobian of the five quads in a straight periodic strip (0.80; each quad's shortest edge
+/// at least a fifth of its longest); with the stations straight above r0 and r3 it would be 0.71,
+/// three of the quads at s1 sharing 90°.
+constexpr std::array<TemplateNode, 4> kPairTemplate{
+    {{0.66, 2.00}, {1.34, 1.05}, {1.69, 1.05}, {2.39, 1.98}}};
+
+/// Where a plain cell's station sits (u, v as above).
+constexpr TemplateNode kPlainStation{0.0, 2.0};
+
+/// Whether the quad (by point ids) is strictly convex, counter-clockwise (exact).
+bool strictly_convex(const std::vector<Point2>& pts, const std::array<std::uint32_t, 4>& q) {
+  for (int k = 0; k < 4; ++k)
+    if (geometry::orientation(pts[q[k]], pts[q[(k + 1) % 4]], pts[q[(k + 2) % 4]]) <= 0)
+      return false;
+  return true;
+}
+
+/// Point-in-convex-quad, closed (exact).
+bool in_quad(const std::vector<Point2>& pts, const std::array<std::uint32_t, 4>& q, Point2 p) {
+  for (int k = 0; k < 4; ++k)
+    if (geometry::orientation(pts[q[k]], pts[q[(k + 1) % 4]], p) < 0) return false;
+  return true;
+}
+
+/// One layer on `ring` (point ids in set.points), or an empty layer where none is valid.
+/// others: one point of every other ring (none may lie in a new quad).
+Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double a,
+                  const std::vector<Point2>& others) {
+  const std::vector<Cell> cells = group_cells(set.points, ring, a);
+  std::size_t paired = 0, stations = 0;
+  for (const Cell& c : cells) paired += c.count == 4 ? 4 : 0, stations += c.count == 4 ? 2 : 1;
+  if (double(paired) < kMinMergedShare * double(ring.size()) || stations < kMinStations) return {};
+  const std::size_t n = ring.size();
+  std::vector<Point2>& pts = set.points;
+  std::vector<Point2> dir(n);
+  std::vector<double> spacing(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    dir[i] = layer_direction(pts, ring, i);
+    spacing[i] = local_spacing(pts, ring, i);
+  }
+  // The point u sub-edges along the ring from position `first` and v local spacings off it
+  // (ring point, direction and spacing interpolated between the ring nodes).
+  const std::size_t first_new = pts.size();
+  auto place = [&](std::uint32_t first, TemplateNode t) {
+    const double at = double(first) + t.u;
+    const std::size_t i = std::size_t(std::floor(at)) % n, j = (i + 1) % n;
+    const double w = at - std::floor(at);
+    const Point2 p0 = pts[ring[i]], p1 = pts[ring[j]];
+    Point2 d{(1 - w) * dir[i].x + w * dir[j].x, (1 - w) * dir[i].y + w * dir[j].y};
+    const double dl = length(d);
+    d = {d.x / dl, d.y / dl};
+    const double h = t.v * ((1 - w) * spacing[i] + w * spacing[j]);
+    return set.add_point(
+        {(1 - w) * p0.x + w * p1.x + h * d.x, (1 - w) * p0.y + w * p1.y + h * d.y});
+  };
+  Layer layer;
+  std::vector<std::uint32_t> station_base;  // the ring node each station's radial leaves
+  for (const Cell& c : cells) {
+    layer.outer.push_back(place(c.first, c.count == 4 ? kPairTemplate[0] : kPlainStation));
+    station_base.push_back(ring[c.first]);
+    if (c.count == 4) {
+      layer.outer.push_back(place(c.first, kPairTemplate[3]));
+      station_base.push_back(ring[(c.first + 3) % n]);
+    }
+  }
+  const std::size_t m = layer.outer.size();
+  std::vector<Segment> segs, outer_segs;
+  std::vector<double> outer_width;
+  for (std::size_t k = 0; k < m; ++k) {
+    outer_segs.push_back({layer.outer[k], layer.outer[(k + 1) % m]});
+    outer_width.push_back(length(sub(pts[station_base[(k + 1) % m]], pts[station_base[k]])));
+    segs.push_back({station_base[k], layer.outer[k]});
+  }
+  std::size_t k = 0;  // the cell's first station
+  for (const Cell& c : cells) {
+    auto r = [&](std::uint32_t d) { return ring[(c.first + d) % n]; };
+    const std::uint32_t s0 = layer.outer[k];
+    if (c.count == 1) {
+      layer.quads.push_back({r(0), r(1), layer.outer[(k + 1) % m], s0});
+      k += 1;
+      continue;
+    }
+    const std::uint32_t s1 = layer.outer[k + 1], s2 = layer.outer[(k + 2) % m];
+    const std::uint32_t m1 = place(c.first, kPairTemplate[1]);
+    const std::uint32_t m2 = place(c.first, kPairTemplate[2]);
+    layer.quads.push_back({r(0), r(1), m1, s0});
+    layer.quads.push_back({r(1), r(2), m2, m1});
+    layer.quads.push_back({r(2), r(3), s1, m2});
+    layer.quads.push_back({m1, m2, s1, s0});
+    layer.quads.push_back({r(3), r(4), s2, s1});
+    for (Segment sg :
+         {Segment{r(1), m1}, Segment{r(2), m2}, Segment{m1, m2}, Segment{m1, s0}, Segment{m2, s1}})
+      segs.push_back(sg);
+    k += 2;
+  }
+  auto reject = [&] {
+    pts.resize(first_new);
+    return Layer{};
+  };
+  for (const auto& q : layer.quads)
+    if (!strictly_convex(pts, q)) return reject();
+  for (const Segment& sg : segs)
+    if (!set.clear(sg, 0.0)) return reject();
+  for (std::size_t j = 0; j < outer_segs.size(); ++j)
+    if (!set.clear(outer_segs[j], kClearance * outer_width[j])) return reject();
+  // Within the layer: no two segments without a common end may meet.
+  std::vector<Segment> all = segs;
+  all.insert(all.end(), outer_segs.begin(), outer_segs.end());
+  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree;
+  for (std::uint32_t j = 0; j < all.size(); ++j)
+    tree.insert({box_of(pts[all[j].p], pts[all[j].q]), j});
+  for (std::uint32_t j = 0; j < all.size(); ++j) {
+    const Segment& x = all[j];
+    for (auto it = tree.qbegin(bgi::intersects(box_of(pts[x.p], pts[x.q]))); it != tree.qend();
+         ++it) {
+      if (it->second <= j) continue;
+      const Segment& y = all[it->second];
+      if (x.p == y.p || x.p == y.q || x.q == y.p || x.q == y.q) continue;
+      if (geometry::segments_intersect(pts[x.p], pts[x.q], pts[y.p], pts[y.q])) return reject();
+    }
+  }
+  // No other ring inside a new quad (it would meet no segment): one point of each, tested
+  // against the quads only when inside the layer's bounding box.
+  BBox bounds = box_of(pts[ring[0]], pts[ring[0]]);
+  for (std::size_t j = first_new; j < pts.size(); ++j)
+    bg::expand(bounds, BPoint{pts[j].x, pts[j].y});
+  for (std::uint32_t r : ring) bg::expand(bounds, BPoint{pts[r].x, pts[r].y});
+  for (const Point2& o : others) {
+    if (!bg::covered_by(BPoint{o.x, o.y}, bounds)) continue;
+    for (const auto& q : layer.quads)
+      if (in_quad(pts, q, o)) return reject();
+  }
+  set.accept(all);
+  return layer;
+}
+
+/// The node ids of a cycle from half-edge h on.
+std::vector<HalfedgeId> cycle_of(const Dcel& dcel, HalfedgeId h0) {
+  std::vector<HalfedgeId> out;
+  HalfedgeId h = h0;
+  do {
+    out.push_back(h);
+    h = dcel.next(h);
+  } while (h != h0);
+  return out;
+}
+
+double mean_sub_edge(const Dcel& dcel, const std::vector<HalfedgeId>& cycle) {
+  double sum = 0.0;
+  for (HalfedgeId h : cycle)
+    sum += length(sub(dcel.point(dcel.target(h)), dcel.point(dcel.origin(h))));
+  return sum / double(cycle.size());
+}
+
+/// The layers of one hole (its cycle, the domain on the left), until the spacing reaches
+/// kDenseShare·a or a layer is rejected.
+std::vector<Layer> layer_hole(LayerSet& set, const Dcel& dcel, const std::vector<HalfedgeId>& cycle,
+                              double a, const std::vector<Point2>& others) {
+  std::vector<std::uint32_t> ring;
+  for (HalfedgeId h : cycle) ring.push_back(dcel.origin(h).idx());
+  std::vector<Layer> layers;
+  double perimeter = mean_sub_edge(dcel, cycle) * double(cycle.size());
+  for (int l = 0; l < kMaxLayers && perimeter / double(ring.size()) < kDenseShare * a; ++l) {
+    Layer layer = build_layer(set, ring, a, others);
+    if (layer.quads.empty()) break;
+    ring = layer.outer;
+    perimeter = 0.0;
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      perimeter += length(sub(set.points[ring[(k + 1) % ring.size()]], set.points[ring[k]]));
+    layers.push_back(std::move(layer));
+  }
+  return layers;
+}
+
+}  // namespace
+
+BoundaryLayerStats add_boundary_layers(Dcel& dcel, double a) {
+  BoundaryLayerStats stats;
+  if (dcel.num_faces() != 1) return stats;
+  FaceId face{};
+  for (std::uint32_t f = 0; f < dcel.face_capacity(); ++f)
+    if (!dcel.is_removed(FaceId{f})) face = FaceId{f};
+  const auto& holes = dcel.inner_cycles(face);
+  std::vector<std::vector<HalfedgeId>> cycles{cycle_of(dcel, dcel.face(face).halfedge)};
+  for (HalfedgeId h : holes) cycles.push_back(cycle_of(dcel, h));
+  bool any_dense = false;
+  for (const auto& c : cycles) any_dense = any_dense || mean_sub_edge(dcel, c) < kDenseShare * a;
+  if (!any_dense) return stats;
+
+  LayerSet set(dcel);
+  std::vector<std::vector<Layer>> layers(cycles.size());
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    if (mean_sub_edge(dcel, cycles[r]) >= kDenseShare * a) continue;
+    std::vector<Point2> others;
+    for (std::size_t o = 0; o < cycles.size(); ++o)
+      if (o != r) others.push_back(dcel.point(dcel.origin(cycles[o][0])));
+    layers[r] = layer_hole(set, dcel, cycles[r], a, others);
+  }
+  if (std::all_of(layers.begin(), layers.end(), [](const auto& l) { return l.empty(); }))
+    return stats;
+
+  // Rebuild: the rings as the remaining face's boundary (each layered hole's outermost layer
+  // ring instead of the hole), then the holes' nodes and the layers' quads face by face.
+  auto ring_attr = dcel.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
+  auto line_attr = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  auto input_attr = dcel.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
+  std::vector<std::vector<Point2>> rings(cycles.size());
+  std::vector<std::vector<std::uint32_t>> tags(cycles.size()), ids(cycles.size());
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    if (layers[r].empty()) {
+      for (HalfedgeId h : cycles[r]) {
+        ids[r].push_back(dcel.origin(h).idx());
+        tags[r].push_back(dcel.boundary_tag(h));
+      }
+    } else {
+      ids[r] = layers[r].back().outer;
+      tags[r].assign(ids[r].size(), kNoTag);
+    }
+    for (std::uint32_t k : ids[r]) rings[r].push_back(set.points[k]);
+  }
+  Dcel out = Dcel::from_rings(rings, tags);
+  auto out_ring = out.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
+  auto out_line = out.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  auto out_input = out.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
+  // Point id -> node of out (the rings' nodes come first, in ring order).
+  std::vector<NodeId> node(set.points.size());
+  {
+    std::uint32_t next = 0;
+    for (const auto& r : ids)
+      for (std::uint32_t k : r) node[k] = NodeId{next++};
+  }
+  auto copy_edge = [&](HalfedgeId old_h, HalfedgeId new_h) {
+    for (auto [o, w] : {std::pair{old_h, new_h}, std::pair{dcel.twin(old_h), out.twin(new_h)}}) {
+      out.set_boundary_tag(w, dcel.boundary_tag(o));
+      out_ring[w] = ring_attr[o];
+      out_line[w] = line_attr[o];
+    }
+  };
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    if (!layers[r].empty()) continue;
+    for (HalfedgeId h : cycles[r]) {
+      out_input[node[dcel.origin(h).idx()]] = input_attr[dcel.origin(h)];
+      copy_edge(h, out.find_halfedge(node[dcel.origin(h).idx()], node[dcel.target(h).idx()]));
+    }
+  }
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    if (layers[r].empty()) continue;
+    ++stats.rings;
+    stats.layers += std::uint32_t(layers[r].size());
+    auto ensure = [&](std::uint32_t k) {
+      if (!node[k].valid()) node[k] = out.add_node(set.points[k]);
+      return node[k];
+    };
+    for (auto layer = layers[r].rbegin(); layer != layers[r].rend(); ++layer)
+      for (const auto& q : layer->quads) {
+        const std::array<NodeId, 4> nq{ensure(q[0]), ensure(q[1]), ensure(q[2]), ensure(q[3])};
+        out.add_face(nq);
+        ++stats.quads;
+      }
+    for (HalfedgeId h : cycles[r]) {
+      out_input[node[dcel.origin(h).idx()]] = input_attr[dcel.origin(h)];
+      copy_edge(h, out.find_halfedge(node[dcel.origin(h).idx()], node[dcel.target(h).idx()]));
+    }
+  }
+  dcel = std::move(out);
+  return stats;
+}
+
+}  // namespace quadra::mesh
