@@ -276,7 +276,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0.0, 1.0));
   auto* stages = cmd->add_option("--stages", args->stages,
                                  "Write a picture of the mesh after each stage into DIR "
-                                 "(1-subdivide_boundary.png ... 6-smooth.png)");
+                                 "(1-subdivide_boundary.png ... 7-smooth.png)");
   cmd->add_option("--stages-format", args->stages_format, "--stages pictures: png (default) or svg")
       ->check(CLI::IsMember({"png", "svg"}))
       ->needs(stages);

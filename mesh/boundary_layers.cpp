@@ -35,6 +35,7 @@
 #include "geometry/predicates.hpp"
 #include "mesh/boundary_subdivision.hpp"
 #include "mesh/chord.hpp"
+#include "mesh/deadline.hpp"
 #include "mesh/visibility.hpp"
 
 namespace quadra::mesh {
@@ -125,30 +126,41 @@ class LayerSet {
     const NodeId np = node_of(s.p), nq = node_of(s.q);
     if (!index_.segment_clear(p, q, np, nq)) return false;
     if (clearance > 0.0 && !index_.segment_has_clearance(p, q, np, nq, clearance)) return false;
-    for (auto it = tree_.qbegin(bgi::intersects(box_of(p, q, clearance))); it != tree_.qend();
-         ++it) {
-      const Segment& o = segments_[it->second];
-      if (o.p == s.p || o.p == s.q || o.q == s.p || o.q == s.q) continue;
-      const Point2 a = points[o.p], b = points[o.q];
-      if (geometry::segments_intersect(p, q, a, b)) return false;
-      if (clearance > 0.0 && segment_distance(p, q, a, b) < clearance) return false;
+    const BBox query = box_of(p, q, clearance);
+    for (std::size_t t = 0; t < trees_.size(); ++t) {
+      if (!bg::intersects(query, bounds_[t])) continue;
+      for (auto it = trees_[t].qbegin(bgi::intersects(query)); it != trees_[t].qend(); ++it) {
+        const Segment& o = segments_[it->second];
+        if (o.p == s.p || o.p == s.q || o.q == s.p || o.q == s.q) continue;
+        const Point2 a = points[o.p], b = points[o.q];
+        if (geometry::segments_intersect(p, q, a, b)) return false;
+        if (clearance > 0.0 && segment_distance(p, q, a, b) < clearance) return false;
+      }
     }
     return true;
   }
 
-  /// Accepts segments into the set (the tests of later layers see them).
+  /// Accepts a layer's segments into the set (the tests of later layers see them): one packed
+  /// rtree per layer (bulk loading is many times faster than inserting one by one), queried
+  /// only where its bounding box meets the query.
   void accept(const std::vector<Segment>& segs) {
+    std::vector<std::pair<BBox, std::uint32_t>> boxes;
+    boxes.reserve(segs.size());
     for (const Segment& s : segs) {
-      tree_.insert({box_of(points[s.p], points[s.q]), std::uint32_t(segments_.size())});
+      boxes.push_back({box_of(points[s.p], points[s.q]), std::uint32_t(segments_.size())});
       segments_.push_back(s);
     }
+    trees_.emplace_back(boxes);
+    bounds_.push_back(trees_.back().bounds());
   }
 
  private:
+  using Tree = bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>>;
   const Dcel& dcel_;
   EdgeIndex index_;
   std::vector<Segment> segments_;
-  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree_;
+  std::vector<Tree> trees_;   // one per accepted layer
+  std::vector<BBox> bounds_;  // their bounding boxes
 };
 
 /// Turn at r_i between the sub-edges r_{i−1} r_i and r_i r_{i+1}, degrees in [0, 180].
@@ -332,9 +344,11 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
   // Within the layer: no two segments without a common end may meet.
   std::vector<Segment> all = segs;
   all.insert(all.end(), outer_segs.begin(), outer_segs.end());
-  bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree;
+  std::vector<std::pair<BBox, std::uint32_t>> boxes;
+  boxes.reserve(all.size());
   for (std::uint32_t j = 0; j < all.size(); ++j)
-    tree.insert({box_of(pts[all[j].p], pts[all[j].q]), j});
+    boxes.push_back({box_of(pts[all[j].p], pts[all[j].q]), j});
+  const bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree(boxes);
   for (std::uint32_t j = 0; j < all.size(); ++j) {
     const Segment& x = all[j];
     for (auto it = tree.qbegin(bgi::intersects(box_of(pts[x.p], pts[x.q]))); it != tree.qend();
@@ -387,6 +401,7 @@ std::vector<Layer> layer_hole(LayerSet& set, const Dcel& dcel, const std::vector
   std::vector<Layer> layers;
   double perimeter = mean_sub_edge(dcel, cycle) * double(cycle.size());
   for (int l = 0; l < kMaxLayers && perimeter / double(ring.size()) < kDenseShare * a; ++l) {
+    check_deadline("add_boundary_layers");
     Layer layer = build_layer(set, ring, a, others);
     if (layer.quads.empty()) break;
     ring = layer.outer;

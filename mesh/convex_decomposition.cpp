@@ -1,4 +1,4 @@
-// Stage 2: holes joined and reflex vertices resolved by chords (DESIGN §5).
+// Stage 3: holes joined and reflex vertices resolved by chords (DESIGN §5).
 //
 // Candidates for a reflex corner: corners of the same face at the k nearest nodes (rtree), plus
 // one Steiner target where the bisector ray of the reflex angle first hits an edge (that

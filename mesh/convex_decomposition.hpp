@@ -1,5 +1,5 @@
 #pragma once
-// Stage 2: holes joined and reflex vertices resolved by chords (DESIGN §5).
+// Stage 3: holes joined and reflex vertices resolved by chords (DESIGN §5).
 #include "mesh/dcel.hpp"
 #include "mesh/mesh_options.hpp"
 

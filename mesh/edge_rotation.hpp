@@ -1,5 +1,5 @@
 #pragma once
-// Stage 4b: topological clean-up of the all-quad mesh by edge rotations (docs/algorithms-fill.md,
+// Stage 6: topological clean-up of the all-quad mesh by edge rotations (docs/algorithms-fill.md,
 // "Edge rotations").
 #include <cstddef>
 

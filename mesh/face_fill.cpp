@@ -1,4 +1,4 @@
-// Stage 4: fill one convex face with strictly convex quads (docs/algorithms-fill.md).
+// Stage 5: fill one convex face with strictly convex quads (docs/algorithms-fill.md).
 // Order: strictly convex quad → itself; structured patch → transfinite grid; 6/8/10 nodes →
 // best template; anything left (or any invalid plan) → the provable ring-and-ladder fallback.
 // Every plan is computed and checked exactly before the DCEL is modified.

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 4: templates, structured fill and the guaranteed fallback (DESIGN §6).
+// Stage 5: templates, structured fill and the guaranteed fallback (DESIGN §6).
 #include <cstddef>
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 5: validity-guarded smoothing of interior nodes (DESIGN §7).
+// Stage 7: validity-guarded smoothing of interior nodes (DESIGN §7).
 #include <array>
 #include <vector>
 

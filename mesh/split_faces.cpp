@@ -1,4 +1,4 @@
-// Stage 3: convex faces split by diagonal and Y splitters under the weighted cost (DESIGN §6).
+// Stage 4: convex faces split by diagonal and Y splitters under the weighted cost (DESIGN §6).
 //
 // A face is left alone when it is small (<= 10 nodes, templates take it) or a structured patch
 // (4 corners, matching opposite counts: a grid fills it). A triangle-like face whose side counts

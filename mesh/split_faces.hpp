@@ -1,5 +1,5 @@
 #pragma once
-// Stage 3: splitting convex faces by diagonal, peel and Y splitters (DESIGN §6; why no separate
+// Stage 4: splitting convex faces by diagonal, peel and Y splitters (DESIGN §6; why no separate
 // X splitter: docs/algorithms.md §3).
 #include "mesh/dcel.hpp"
 #include "mesh/mesh_options.hpp"
