@@ -201,15 +201,17 @@ std::vector<Cell> group_cells(const std::vector<Point2>& pts,
 }
 
 /// Unit direction of the new nodes at ring position i: the normalised sum of the left normals
-/// of the four sub-edges around it (each as long as its sub-edge).
+/// of the four sub-edges around it, each as long as its sub-edge but at most `cap` (so that a long
+/// sub-edge next to a corner does not turn the direction of its dense neighbours).
 Point2 layer_direction(const std::vector<Point2>& pts, const std::vector<std::uint32_t>& ring,
-                       std::size_t i) {
+                       std::size_t i, double cap) {
   const std::size_t n = ring.size();
   Point2 sum{0.0, 0.0};
   for (std::size_t k = 0; k < 4; ++k) {
     const std::size_t e = (i + n - 2 + k) % n;  // sub-edges i−2 … i+1
     const Point2 d = sub(pts[ring[(e + 1) % n]], pts[ring[e]]);
-    sum.x -= d.y, sum.y += d.x;
+    const double len = length(d), w = len > cap ? cap / len : 1.0;
+    sum.x -= w * d.y, sum.y += w * d.x;
   }
   const double len = length(sum);
   return len > 0.0 ? Point2{sum.x / len, sum.y / len} : Point2{0.0, 0.0};
@@ -270,12 +272,22 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
   if (double(paired) < kMinMergedShare * double(ring.size()) || stations < kMinStations) return {};
   const std::size_t n = ring.size();
   std::vector<Point2>& pts = set.points;
+  // The pairs' mean sub-edge: a plain cell's station is placed at most that many local spacings
+  // high, so that along a coarse stretch of the ring the layer stays as thin as along its dense
+  // stretches (a plain cell a wide there, instead of 2 a high: at a corner such a quad folds).
+  double pair_length = 0.0;
+  for (const Cell& c : cells)
+    for (std::uint32_t d = 0; c.count == 4 && d < 4; ++d)
+      pair_length += length(sub(pts[ring[(c.first + d + 1) % n]], pts[ring[(c.first + d) % n]]));
+  pair_length /= double(paired);
   std::vector<Point2> dir(n);
   std::vector<double> spacing(n);
   for (std::size_t i = 0; i < n; ++i) {
-    dir[i] = layer_direction(pts, ring, i);
+    dir[i] = layer_direction(pts, ring, i, 2.0 * pair_length);
     spacing[i] = local_spacing(pts, ring, i);
   }
+  // Node i's offset scale: its local spacing, at most pair_length.
+  for (std::size_t i = 0; i < n; ++i) spacing[i] = std::min(spacing[i], pair_length);
   // The point u sub-edges along the ring from position `first` and v local spacings off it
   // (ring point, direction and spacing interpolated between the ring nodes).
   const std::size_t first_new = pts.size();
@@ -303,10 +315,13 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
   }
   const std::size_t m = layer.outer.size();
   std::vector<Segment> segs, outer_segs;
-  std::vector<double> outer_width;
+  std::vector<double> outer_width;  // the least of the edge's span and its ends' heights
   for (std::size_t k = 0; k < m; ++k) {
-    outer_segs.push_back({layer.outer[k], layer.outer[(k + 1) % m]});
-    outer_width.push_back(length(sub(pts[station_base[(k + 1) % m]], pts[station_base[k]])));
+    const std::size_t k1 = (k + 1) % m;
+    outer_segs.push_back({layer.outer[k], layer.outer[k1]});
+    outer_width.push_back(std::min({length(sub(pts[station_base[k1]], pts[station_base[k]])),
+                                    length(sub(pts[layer.outer[k]], pts[station_base[k]])),
+                                    length(sub(pts[layer.outer[k1]], pts[station_base[k1]]))}));
     segs.push_back({station_base[k], layer.outer[k]});
   }
   std::size_t k = 0;  // the cell's first station

@@ -132,12 +132,43 @@ TEST(AddBoundaryLayers, TheMeshIsFarBetterForThem) {
   // Golden figures, with layers and without.
   EXPECT_EQ(with.quads, 1921u);
   EXPECT_EQ(without.quads, 5058u);
-  EXPECT_NEAR(with.scaled_jacobian.min, 0.57550, 1e-5);
+  EXPECT_NEAR(with.scaled_jacobian.min, 0.56010, 1e-5);
   EXPECT_NEAR(without.scaled_jacobian.min, 0.20167, 1e-5);
-  EXPECT_NEAR(with.scaled_jacobian.p01, 0.74511, 1e-5);
+  EXPECT_NEAR(with.scaled_jacobian.p01, 0.74349, 1e-5);
   EXPECT_NEAR(without.scaled_jacobian.p01, 0.52672, 1e-5);
-  EXPECT_NEAR(with.scaled_jacobian.mean, 0.86884, 1e-5);
+  EXPECT_NEAR(with.scaled_jacobian.mean, 0.86917, 1e-5);
   EXPECT_NEAR(without.scaled_jacobian.mean, 0.83418, 1e-5);
+}
+
+TEST(AddBoundaryLayers, ACoarseStretchOfTheRingGetsAThinLayerToo) {
+  // The unit square whose top side is an arc sampled by 200 sub-edges (0.005 apart) at a = 0.05:
+  // the ring is dense on average; its three straight sides get plain cells as thin as the arc's
+  // layer (not 2 a high, which would fold at the corners).
+  geometry::RawRing ring;
+  ring.points = {{0, 0}, {1, 0}, {1, 1}};
+  for (int i = 1; i < 200; ++i) {
+    const double t = i / 200.0;
+    ring.points.push_back({1.0 - t, 1.0 + 0.15 * std::sin(std::numbers::pi * t)});
+  }
+  ring.points.push_back({0, 1});
+  const geometry::Polygon p = polygon_of({ring});
+  Dcel d = boundary_dcel(p, 0.05);
+  const BoundaryLayerStats s = add_boundary_layers(d, 0.05);
+  EXPECT_EQ(s.rings, 1u);
+  EXPECT_GE(s.layers, 1u);
+  EXPECT_EQ(strictly_convex_quads(d), s.quads);
+  MeshOptions options;
+  options.size = 0.05;
+  options.threads = 1;
+  const QualityReport with = mesh_quality(mesh_polygon(p, options).mesh);
+  options.layers = false;
+  const QualityReport without = mesh_quality(mesh_polygon(p, options).mesh);
+  EXPECT_EQ(with.invalid, 0u);
+  // Golden: p01 and mean with the layer and without.
+  EXPECT_NEAR(with.scaled_jacobian.p01, 0.586, 1e-3);
+  EXPECT_NEAR(without.scaled_jacobian.p01, 0.262, 1e-3);
+  EXPECT_NEAR(with.scaled_jacobian.mean, 0.9143, 1e-4);
+  EXPECT_NEAR(without.scaled_jacobian.mean, 0.8801, 1e-4);
 }
 
 TEST(AddBoundaryLayers, CoarseRingsAreLeftAlone) {
