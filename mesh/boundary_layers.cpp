@@ -59,6 +59,10 @@ constexpr double kClearance = 1.0 / 3.0;
 /// A layer must turn at least this share of its ring's sub-edges into 3:1 cells (else the ring
 /// is too jagged or already near a, and the layer would add quads for little coarsening).
 constexpr double kMinMergedShare = 0.5;
+/// Runs of at least this many plain cells in a row are coarse stretches, not layered (with 3 the
+/// square with three dense lakes at 1e4: min 0.673 → 0.566, p01 −0.006; no limit: the arc on a
+/// square of AddBoundaryLayers.ADenseArcIsLayeredAndTheSquaresSidesAreNot p01 0.721 → 0.641).
+constexpr std::size_t kMaxPlainRun = 6;
 /// A layer's outer ring has at least this many nodes (a smaller ring is left to the
 /// decomposition, which meshes a hole a few a around without fans).
 constexpr std::size_t kMinStations = 6;
@@ -303,89 +307,151 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
     return set.add_point(
         {(1 - w) * p0.x + w * p1.x + h * d.x, (1 - w) * p0.y + w * p1.y + h * d.y});
   };
-  Layer layer;
-  std::vector<std::uint32_t> station_base;  // the ring node each station's radial leaves
+  // Every cell's stations (its first, and a pair's second), then every cell's piece: its quads
+  // and segments, checked on their own; a cell that fails is dropped, and the layer's ring runs
+  // along the old ring there (a step down the radial of the next station, which stays).
+  std::vector<std::uint32_t> station, station_base;  // new node, and the ring node below it
+  std::vector<std::size_t> first_station;            // by cell
   for (const Cell& c : cells) {
-    layer.outer.push_back(place(c.first, c.count == 4 ? kPairTemplate[0] : kPlainStation));
+    first_station.push_back(station.size());
+    station.push_back(place(c.first, c.count == 4 ? kPairTemplate[0] : kPlainStation));
     station_base.push_back(ring[c.first]);
     if (c.count == 4) {
-      layer.outer.push_back(place(c.first, kPairTemplate[3]));
+      station.push_back(place(c.first, kPairTemplate[3]));
       station_base.push_back(ring[(c.first + 3) % n]);
     }
   }
-  const std::size_t m = layer.outer.size();
-  std::vector<Segment> segs, outer_segs;
-  std::vector<double> outer_width;  // the least of the edge's span and its ends' heights
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t k1 = (k + 1) % m;
-    outer_segs.push_back({layer.outer[k], layer.outer[k1]});
-    outer_width.push_back(std::min({length(sub(pts[station_base[k1]], pts[station_base[k]])),
-                                    length(sub(pts[layer.outer[k]], pts[station_base[k]])),
-                                    length(sub(pts[layer.outer[k1]], pts[station_base[k1]]))}));
-    segs.push_back({station_base[k], layer.outer[k]});
-  }
-  std::size_t k = 0;  // the cell's first station
-  for (const Cell& c : cells) {
-    auto r = [&](std::uint32_t d) { return ring[(c.first + d) % n]; };
-    const std::uint32_t s0 = layer.outer[k];
-    if (c.count == 1) {
-      layer.quads.push_back({r(0), r(1), layer.outer[(k + 1) % m], s0});
-      k += 1;
+  const std::size_t m = station.size(), cell_count = cells.size();
+  struct Piece {
+    std::vector<std::array<std::uint32_t, 4>> quads;
+    std::vector<Segment> segs;   // radials at both ends, inner segments
+    std::vector<Segment> outer;  // its edges of the new ring
+    std::vector<double> width;   // their clearance scales
+  };
+  std::vector<Piece> pieces(cell_count);
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    const Cell& cell = cells[c];
+    Piece& pc = pieces[c];
+    auto r = [&](std::uint32_t d) { return ring[(cell.first + d) % n]; };
+    const std::size_t k = first_station[c],
+                      last = (first_station[(c + 1) % cell_count] + m - 1) % m;
+    for (std::size_t j = k;; j = (j + 1) % m) {  // the cell's outer edges: its stations to the next
+      const std::size_t j1 = (j + 1) % m;
+      pc.outer.push_back({station[j], station[j1]});
+      pc.width.push_back(std::min({length(sub(pts[station_base[j1]], pts[station_base[j]])),
+                                   length(sub(pts[station[j]], pts[station_base[j]])),
+                                   length(sub(pts[station[j1]], pts[station_base[j1]]))}));
+      if (j == last) break;
+    }
+    const std::uint32_t s0 = station[k], s_next = station[(last + 1) % m];
+    pc.segs.push_back({station_base[k], s0});
+    pc.segs.push_back({station_base[(last + 1) % m], s_next});
+    if (cell.count == 1) {
+      pc.quads.push_back({r(0), r(1), s_next, s0});
       continue;
     }
-    const std::uint32_t s1 = layer.outer[k + 1], s2 = layer.outer[(k + 2) % m];
-    const std::uint32_t m1 = place(c.first, kPairTemplate[1]);
-    const std::uint32_t m2 = place(c.first, kPairTemplate[2]);
-    layer.quads.push_back({r(0), r(1), m1, s0});
-    layer.quads.push_back({r(1), r(2), m2, m1});
-    layer.quads.push_back({r(2), r(3), s1, m2});
-    layer.quads.push_back({m1, m2, s1, s0});
-    layer.quads.push_back({r(3), r(4), s2, s1});
-    for (Segment sg :
-         {Segment{r(1), m1}, Segment{r(2), m2}, Segment{m1, m2}, Segment{m1, s0}, Segment{m2, s1}})
-      segs.push_back(sg);
-    k += 2;
+    const std::uint32_t s1 = station[k + 1];
+    const std::uint32_t m1 = place(cell.first, kPairTemplate[1]);
+    const std::uint32_t m2 = place(cell.first, kPairTemplate[2]);
+    pc.quads.push_back({r(0), r(1), m1, s0});
+    pc.quads.push_back({r(1), r(2), m2, m1});
+    pc.quads.push_back({r(2), r(3), s1, m2});
+    pc.quads.push_back({m1, m2, s1, s0});
+    pc.quads.push_back({r(3), r(4), s_next, s1});
+    for (Segment sg : {Segment{station_base[k + 1], s1}, Segment{r(1), m1}, Segment{r(2), m2},
+                       Segment{m1, m2}, Segment{m1, s0}, Segment{m2, s1}})
+      pc.segs.push_back(sg);
   }
-  auto reject = [&] {
-    pts.resize(first_new);
-    return Layer{};
-  };
-  for (const auto& q : layer.quads)
-    if (!strictly_convex(pts, q)) return reject();
-  for (const Segment& sg : segs)
-    if (!set.clear(sg, 0.0)) return reject();
-  for (std::size_t j = 0; j < outer_segs.size(); ++j)
-    if (!set.clear(outer_segs[j], kClearance * outer_width[j])) return reject();
-  // Within the layer: no two segments without a common end may meet.
-  std::vector<Segment> all = segs;
-  all.insert(all.end(), outer_segs.begin(), outer_segs.end());
-  std::vector<std::pair<BBox, std::uint32_t>> boxes;
-  boxes.reserve(all.size());
-  for (std::uint32_t j = 0; j < all.size(); ++j)
-    boxes.push_back({box_of(pts[all[j].p], pts[all[j].q]), j});
-  const bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree(boxes);
-  for (std::uint32_t j = 0; j < all.size(); ++j) {
-    const Segment& x = all[j];
-    for (auto it = tree.qbegin(bgi::intersects(box_of(pts[x.p], pts[x.q]))); it != tree.qend();
-         ++it) {
-      if (it->second <= j) continue;
-      const Segment& y = all[it->second];
-      if (x.p == y.p || x.p == y.q || x.q == y.p || x.q == y.q) continue;
-      if (geometry::segments_intersect(pts[x.p], pts[x.q], pts[y.p], pts[y.q])) return reject();
+  // Stretches of kMaxPlainRun or more plain cells in a row are coarse: left as they are (a layer
+  // of thin quads along them would only make the ring left to mesh less regular).
+  std::vector<char> kept(cell_count, 1);
+  {
+    const std::size_t start = std::size_t(
+        std::find_if(cells.begin(), cells.end(), [](const Cell& c) { return c.count == 4; }) -
+        cells.begin());
+    for (std::size_t i = 0; i < cell_count;) {  // runs of plain cells, from the first pair on
+      const std::size_t c = (start + i) % cell_count;
+      if (cells[c].count == 4) {
+        ++i;
+        continue;
+      }
+      std::size_t run = 0;
+      while (i + run < cell_count && cells[(start + i + run) % cell_count].count == 1) ++run;
+      if (run >= kMaxPlainRun)
+        for (std::size_t d = 0; d < run; ++d) kept[(start + i + d) % cell_count] = 0;
+      i += run;
     }
   }
-  // No other ring inside a new quad (it would meet no segment): one point of each, tested
-  // against the quads only when inside the layer's bounding box.
-  BBox bounds = box_of(pts[ring[0]], pts[ring[0]]);
-  for (std::size_t j = first_new; j < pts.size(); ++j)
-    bg::expand(bounds, BPoint{pts[j].x, pts[j].y});
-  for (std::uint32_t r : ring) bg::expand(bounds, BPoint{pts[r].x, pts[r].y});
-  for (const Point2& o : others) {
-    if (!bg::covered_by(BPoint{o.x, o.y}, bounds)) continue;
-    for (const auto& q : layer.quads)
-      if (in_quad(pts, q, o)) return reject();
+  // Each piece on its own: strictly convex quads, segments clear of the mesh and the earlier
+  // layers, outer edges with their clearance, no other ring inside.
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    if (!kept[c]) continue;
+    const Piece& pc = pieces[c];
+    bool ok = true;
+    for (const auto& q : pc.quads) ok = ok && strictly_convex(pts, q);
+    for (const Segment& sg : pc.segs) ok = ok && set.clear(sg, 0.0);
+    for (std::size_t j = 0; ok && j < pc.outer.size(); ++j)
+      ok = set.clear(pc.outer[j], kClearance * pc.width[j]);
+    for (std::size_t o = 0; ok && o < others.size(); ++o)
+      for (const auto& q : pc.quads) ok = ok && !in_quad(pts, q, others[o]);
+    kept[c] = ok;
   }
-  set.accept(all);
+  // The kept pieces against each other: where two meet (not at a shared end), the later goes.
+  {
+    std::vector<std::pair<BBox, std::uint32_t>> boxes;
+    std::vector<std::pair<Segment, std::uint32_t>> all;  // segment, cell
+    for (std::uint32_t c = 0; c < cell_count; ++c) {
+      if (!kept[c]) continue;
+      for (const auto* list : {&pieces[c].segs, &pieces[c].outer})
+        for (const Segment& sg : *list) {
+          boxes.push_back({box_of(pts[sg.p], pts[sg.q]), std::uint32_t(all.size())});
+          all.push_back({sg, c});
+        }
+    }
+    const bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree(boxes);
+    for (std::uint32_t j = 0; j < all.size(); ++j) {
+      const auto& [x, cx] = all[j];
+      if (!kept[cx]) continue;
+      for (auto it = tree.qbegin(bgi::intersects(box_of(pts[x.p], pts[x.q]))); it != tree.qend();
+           ++it) {
+        const auto& [y, cy] = all[it->second];
+        if (cy == cx || !kept[cy]) continue;
+        if (x.p == y.p || x.p == y.q || x.q == y.p || x.q == y.q) continue;
+        if (geometry::segments_intersect(pts[x.p], pts[x.q], pts[y.p], pts[y.q]))
+          kept[std::max(cx, cy)] = 0;
+      }
+    }
+  }
+  std::size_t kept_pairs = 0;
+  for (std::size_t c = 0; c < cell_count; ++c) kept_pairs += kept[c] && cells[c].count == 4;
+  if (double(4 * kept_pairs) < kMinMergedShare * double(n)) {
+    pts.resize(first_new);
+    return {};
+  }
+  // The new ring: the kept cells' stations, and where a cell is dropped, a step down to the old
+  // ring (the next kept cell's first station is then reached by a step up).
+  Layer layer;
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    const bool prev_kept = kept[(c + cell_count - 1) % cell_count];
+    const std::size_t k = first_station[c];
+    if (kept[c]) {
+      if (!prev_kept) layer.outer.push_back(ring[cells[c].first]);
+      layer.outer.push_back(station[k]);
+      if (cells[c].count == 4) layer.outer.push_back(station[k + 1]);
+      for (const auto& q : pieces[c].quads) layer.quads.push_back(q);
+      continue;
+    }
+    if (prev_kept) layer.outer.push_back(station[k]);
+    for (std::uint32_t d = 0; d < cells[c].count; ++d)
+      layer.outer.push_back(ring[(cells[c].first + d) % n]);
+  }
+  std::vector<Segment> accepted;
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    if (!kept[c]) continue;
+    accepted.insert(accepted.end(), pieces[c].segs.begin(), pieces[c].segs.end());
+    accepted.insert(accepted.end(), pieces[c].outer.begin(), pieces[c].outer.end());
+  }
+  set.accept(accepted);
   return layer;
 }
 

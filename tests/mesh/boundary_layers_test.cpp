@@ -140,10 +140,11 @@ TEST(AddBoundaryLayers, TheMeshIsFarBetterForThem) {
   EXPECT_NEAR(without.scaled_jacobian.mean, 0.83418, 1e-5);
 }
 
-TEST(AddBoundaryLayers, ACoarseStretchOfTheRingGetsAThinLayerToo) {
+TEST(AddBoundaryLayers, ADenseArcIsLayeredAndTheSquaresSidesAreNot) {
   // The unit square whose top side is an arc sampled by 200 sub-edges (0.005 apart) at a = 0.05:
-  // the ring is dense on average; its three straight sides get plain cells as thin as the arc's
-  // layer (not 2 a high, which would fold at the corners).
+  // the ring is dense on average; the arc gets layers, its three straight sides (60 plain cells)
+  // none, and where a cell near a corner would fold, it is dropped, the layer stepping down to
+  // the ring there.
   geometry::RawRing ring;
   ring.points = {{0, 0}, {1, 0}, {1, 1}};
   for (int i = 1; i < 200; ++i) {
@@ -164,10 +165,11 @@ TEST(AddBoundaryLayers, ACoarseStretchOfTheRingGetsAThinLayerToo) {
   options.layers = false;
   const QualityReport without = mesh_quality(mesh_polygon(p, options).mesh);
   EXPECT_EQ(with.invalid, 0u);
-  // Golden: p01 and mean with the layer and without.
-  EXPECT_NEAR(with.scaled_jacobian.p01, 0.586, 1e-3);
+  EXPECT_GT(with.scaled_jacobian.min, 0.5);
+  // Golden: p01 and mean with the layers and without.
+  EXPECT_NEAR(with.scaled_jacobian.p01, 0.721, 1e-3);
   EXPECT_NEAR(without.scaled_jacobian.p01, 0.262, 1e-3);
-  EXPECT_NEAR(with.scaled_jacobian.mean, 0.9143, 1e-4);
+  EXPECT_NEAR(with.scaled_jacobian.mean, 0.9100, 1e-4);
   EXPECT_NEAR(without.scaled_jacobian.mean, 0.8801, 1e-4);
 }
 
@@ -212,6 +214,7 @@ TEST(AddBoundaryLayers, LayersStopShortOfANeighbour) {
   const BoundaryLayerStats s = add_boundary_layers(d, 0.5);
   EXPECT_EQ(d.check_invariants(), "");
   EXPECT_EQ(s.rings, 2u);
+  EXPECT_EQ(s.layers, 8u);  // four each: the cells facing the other hole are dropped, not the layer
   EXPECT_EQ(strictly_convex_quads(d), s.quads);
   MeshOptions options;
   options.size = 0.5;
