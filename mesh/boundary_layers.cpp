@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/precision.hpp"
 #include "geometry/predicates.hpp"
 #include "mesh/boundary_subdivision.hpp"
 #include "mesh/chord.hpp"
@@ -63,6 +64,8 @@ constexpr double kMinMergedShare = 0.5;
 /// square with three dense lakes at 1e4: min 0.673 → 0.566, p01 −0.006; no limit: the arc on a
 /// square of AddBoundaryLayers.ADenseArcIsLayeredAndTheSquaresSidesAreNot p01 0.721 → 0.641).
 constexpr std::size_t kMaxPlainRun = 6;
+/// A layer quad's edges span at least this many ulps of its coordinates (resolvable).
+constexpr double kMinUlpsPerEdge = 1024.0;
 /// A layer's outer ring has at least this many nodes (a smaller ring is left to the
 /// decomposition, which meshes a hole a few a around without fans).
 constexpr std::size_t kMinStations = 6;
@@ -259,6 +262,19 @@ bool strictly_convex(const std::vector<Point2>& pts, const std::array<std::uint3
   return true;
 }
 
+/// Whether every edge of the quad spans at least kMinUlpsPerEdge ulps of its coordinates: a
+/// quad a few doubles wide (a dense run far from the origin) is strictly convex by exact
+/// orientation, yet no later floating-point step (areas, smoothing) can resolve it.
+bool resolvable(const std::vector<Point2>& pts, const std::array<std::uint32_t, 4>& q) {
+  double largest = 0.0, shortest = INFINITY;
+  for (int k = 0; k < 4; ++k) {
+    const Point2 p = pts[q[k]];
+    largest = std::max({largest, std::abs(p.x), std::abs(p.y)});
+    shortest = std::min(shortest, length(sub(pts[q[(k + 1) % 4]], p)));
+  }
+  return shortest >= kMinUlpsPerEdge * geometry::ulp(largest);
+}
+
 /// Point-in-convex-quad, closed (exact).
 bool in_quad(const std::vector<Point2>& pts, const std::array<std::uint32_t, 4>& q, Point2 p) {
   for (int k = 0; k < 4; ++k)
@@ -388,7 +404,7 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
     if (!kept[c]) continue;
     const Piece& pc = pieces[c];
     bool ok = true;
-    for (const auto& q : pc.quads) ok = ok && strictly_convex(pts, q);
+    for (const auto& q : pc.quads) ok = ok && strictly_convex(pts, q) && resolvable(pts, q);
     for (const Segment& sg : pc.segs) ok = ok && set.clear(sg, 0.0);
     for (std::size_t j = 0; ok && j < pc.outer.size(); ++j)
       ok = set.clear(pc.outer[j], kClearance * pc.width[j]);

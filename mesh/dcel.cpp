@@ -221,10 +221,14 @@ FaceId Dcel::add_face(std::span<const NodeId> ccw_nodes) {
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     fail("add_face: a node is repeated");
-  double area2 = 0;  // shoelace; a clockwise face would turn the outside into a face
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2 p = point(ccw_nodes[i]), q = point(ccw_nodes[(i + 1) % n]);
-    area2 += p.x * q.y - q.x * p.y;
+  // Shoelace relative to the first node: a clockwise face would turn the outside into a face.
+  // (Absolute coordinates cancel catastrophically far from the origin: a strictly convex quad
+  // 1e-3 wide at x = 1e9 summed to a negative area.)
+  double area2 = 0;
+  const Point2 o = point(ccw_nodes[0]);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Point2 p = point(ccw_nodes[i]), q = point(ccw_nodes[i + 1]);
+    area2 += (p.x - o.x) * (q.y - o.y) - (q.x - o.x) * (p.y - o.y);
   }
   if (!(area2 > 0)) fail("add_face: nodes are not counter-clockwise (signed area <= 0)");
 

@@ -419,6 +419,21 @@ TEST(DcelAddFace, RejectsBadFaces) {
   EXPECT_EQ(d.num_faces(), 1u);
 }
 
+TEST(DcelAddFace, ASmallFaceFarFromTheOriginKeepsItsOrientation) {
+  // A 1e-3 square at (1e9, 1e9), counter-clockwise: the shoelace on absolute coordinates rounds
+  // to zero or less there (found by the corpus with a boundary layer); relative to the first node
+  // it is exact enough. Clockwise it is still refused.
+  Dcel d;
+  const double x = 1e9, y = 1e9, h = 1e-3;
+  const NodeId a = d.add_node({x, y}), b = d.add_node({x + h, y}), c = d.add_node({x + h, y + h}),
+               e = d.add_node({x, y + h});
+  const NodeId cw[4] = {a, e, c, b};
+  EXPECT_THROW(d.add_face(cw), std::logic_error);
+  const NodeId ccw[4] = {a, b, c, e};
+  EXPECT_NO_THROW(d.add_face(ccw));
+  EXPECT_EQ(d.check_invariants(), "");
+}
+
 TEST(DcelInvariants, EmptyAndIsolatedNodes) {
   EXPECT_EQ(Dcel().check_invariants(), "");
   Dcel iso;
