@@ -28,3 +28,13 @@ seed("offset_1e9", 9, 0, 32, 128 + 30, [sq])
 seed("scaled_1e-9", 9, 0, 2, 0, [sq])
 seed("no_smooth", 13, 4, 32, 0, [[(0, 0), (100, 0), (60, 40), (100, 100), (0, 100)]])
 seed("slit", 17, 0, 32, 0, [[(0, 0), (100, 0), (100, 100), (51, 100), (50, 1), (49, 100), (0, 100)]])
+# Dense rings (graded boundary layers, mesh/boundary_layers.cpp): a 60-vertex circle of radius 15
+# as a hole at a = 10 (spacing 0.16 a), and a 64-vertex wobbly circle as the outer ring at a = 40.
+import math
+circle = [(int(50 + 15 * math.cos(-2 * math.pi * i / 60)), int(50 + 15 * math.sin(-2 * math.pi * i / 60)))
+          for i in range(60)]
+seed("dense_hole", 9, 1, 32, 0, [sq, circle])
+blob = [(int(100 * math.cos(2 * math.pi * i / 64) * (1 + 0.1 * math.sin(6 * math.pi * i / 64))),
+         int(100 * math.sin(2 * math.pi * i / 64) * (1 + 0.1 * math.sin(6 * math.pi * i / 64))))
+        for i in range(64)]
+seed("dense_outer", 4, 0, 32, 0, [blob])
