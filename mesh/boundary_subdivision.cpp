@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "geometry/input_error.hpp"
+#include "geometry/precision.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/chord.hpp"
@@ -148,6 +149,10 @@ bool is_orthogonal(const std::vector<const Ring*>& rings) {
   return true;
 }
 
+/// Stations closer than this many ulps (of the axis's largest coordinate) are rounding, not a
+/// step of the polygon (plan_boundary then subdivides plainly).
+constexpr double kMinStationGapUlps = 1024.0;
+
 /// Stations of one axis: the distinct vertex coordinates, each gap cut into
 /// max(1, round(gap/a)) equal intervals (computed once, so equal on every edge bit for bit).
 std::vector<double> axis_stations(std::vector<double> v, double a) {
@@ -161,6 +166,15 @@ std::vector<double> axis_stations(std::vector<double> v, double a) {
   }
   out.push_back(v.back());
   return out;
+}
+
+/// Whether two consecutive stations are within kMinStationGapUlps ulps of the largest one.
+bool has_rounding_gap(const std::vector<double>& st) {
+  if (st.size() < 2) return false;
+  const double ulp = geometry::ulp(std::max(std::abs(st.front()), std::abs(st.back())));
+  for (std::size_t i = 0; i + 1 < st.size(); ++i)
+    if (st[i + 1] - st[i] < kMinStationGapUlps * ulp) return true;
+  return false;
 }
 
 /// Number of stations in the half-open range between two of them: (min, max].
@@ -182,6 +196,11 @@ BoundaryCounts plan_boundary(const geometry::Polygon& polygon, double a) {
   BoundaryCounts out;
   out.grid_x = axis_stations(std::move(xs), a);
   out.grid_y = axis_stations(std::move(ys), a);
+  // Vertex coordinates a few ulps apart (a side of 1 000 vertices 0.001 apart, its opposite
+  // side's x values rounded differently: 0.001 and 0.0010000000000000009) would put a station
+  // that close to a vertex, a sub-edge no later step can work with: plain subdivision instead.
+  if (has_rounding_gap(out.grid_x) || has_rounding_gap(out.grid_y))
+    return subdivide_boundary(polygon, a);
   out.counts.resize(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {
     const std::size_t n = rings[r]->points.size();

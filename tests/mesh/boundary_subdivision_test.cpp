@@ -141,6 +141,27 @@ TEST(PlanBoundary, NonOrthogonalFallsBackToSubdivideBoundary) {
   EXPECT_TRUE(c.grid_x.empty() && c.grid_y.empty());
 }
 
+TEST(PlanBoundary, StationsAFewUlpsApartFallBackToPlainSubdivision) {
+  // The unit square with 1 000 vertices per side, as a generator writes it: the bottom's x are
+  // i * 0.001, the top's 1 - i * 0.001, which rounds differently (0.001 and
+  // 0.0010000000000000009). Stations from both would leave sub-edges of 1e-18 (a campaign
+  // finding: fill_face could not fill the sliver, exit 3); plain subdivision meshes it.
+  geometry::RawRing ring;
+  for (int i = 0; i < 1000; ++i) ring.points.push_back({i * 0.001, 0.0});
+  for (int i = 0; i < 1000; ++i) ring.points.push_back({1.0, i * 0.001});
+  for (int i = 0; i < 1000; ++i) ring.points.push_back({1.0 - i * 0.001, 1.0});
+  for (int i = 0; i < 1000; ++i) ring.points.push_back({0.0, 1.0 - i * 0.001});
+  const auto p = geometry::validate(geometry::RawPolygon{"<square1000>", {ring}}).polygon;
+  const BoundaryCounts counts = plan_boundary(p, 0.01);
+  EXPECT_TRUE(counts.grid_x.empty());
+  EXPECT_EQ(counts.total, 4000u);  // every input edge (0.001 long) one sub-edge
+  MeshOptions options;
+  options.size = 0.01;
+  const QualityReport q = mesh_quality(mesh_polygon(p, options).mesh);
+  EXPECT_EQ(q.invalid, 0u);
+  EXPECT_GT(q.scaled_jacobian.min, 0.5);
+}
+
 TEST(PlanBoundary, OrthogonalDataDecomposesIntoStructuredPatches) {
   // Interval assignment: the decomposition's rectangles get equal opposite counts everywhere.
   for (const char* name : {"lshape", "floorplan", "comb10", "square"}) {
