@@ -51,6 +51,14 @@ using BBox = bg::model::box<BPoint>;
 /// A hole is layered while its mean sub-edge is below this share of a: above it the spacing is
 /// within a factor 2.5 of a, which the decomposition's chords grade on their own.
 constexpr double kDenseShare = 0.55;
+/// The outer ring, and any ring with a corner (a turn over kMaxCellTurnDeg), is layered only
+/// if its mean sub-edge is below this share of a (the median would layer a square lake with
+/// graded sides again): at 3–8 times finer than a the rest of the
+/// mesher did better there on a campaign's inputs (the outer ring a 2000-vertex circle at
+/// a = 0.0177: p01 0.331 without layers, 0.068 with, the layered ring's 500 nodes fanning into
+/// the centre; a square lake with graded sides: a perfect grid without, min 0.000 with, steps
+/// at its corners) while smooth lakes gained at any density.
+constexpr double kCornerTriggerShare = 0.125;
 /// A 3:1 cell's three sub-edges are together at most this many a long.
 constexpr double kMaxCellSpan = 1.25;
 /// ... and turn by at most this at each of its two inner nodes (degrees).
@@ -471,6 +479,19 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
   return layer;
 }
 
+/// Whether a cycle turns by more than kMaxCellTurnDeg at one of its nodes.
+bool has_corner(const Dcel& dcel, const std::vector<HalfedgeId>& cycle) {
+  std::vector<Point2> pts;
+  std::vector<std::uint32_t> ring;
+  for (HalfedgeId h : cycle) {
+    ring.push_back(std::uint32_t(pts.size()));
+    pts.push_back(dcel.point(dcel.origin(h)));
+  }
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    if (turn_deg(pts, ring, i) > kMaxCellTurnDeg) return true;
+  return false;
+}
+
 /// The node ids of a cycle from half-edge h on.
 std::vector<HalfedgeId> cycle_of(const Dcel& dcel, HalfedgeId h0) {
   std::vector<HalfedgeId> out;
@@ -521,14 +542,20 @@ BoundaryLayerStats add_boundary_layers(Dcel& dcel, double a) {
   const auto& holes = dcel.inner_cycles(face);
   std::vector<std::vector<HalfedgeId>> cycles{cycle_of(dcel, dcel.face(face).halfedge)};
   for (HalfedgeId h : holes) cycles.push_back(cycle_of(dcel, h));
-  bool any_dense = false;
-  for (const auto& c : cycles) any_dense = any_dense || mean_sub_edge(dcel, c) < kDenseShare * a;
-  if (!any_dense) return stats;
+  // Which rings to layer: a smooth hole below kDenseShare·a; the outer ring, or a ring with a
+  // corner, only below kCornerTriggerShare·a (see there).
+  std::vector<char> dense(cycles.size(), 0);
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    const double mean = mean_sub_edge(dcel, cycles[r]);
+    if (mean >= kDenseShare * a) continue;
+    dense[r] = (r > 0 && !has_corner(dcel, cycles[r])) || mean < kCornerTriggerShare * a;
+  }
+  if (std::none_of(dense.begin(), dense.end(), [](char d) { return d != 0; })) return stats;
 
   LayerSet set(dcel);
   std::vector<std::vector<Layer>> layers(cycles.size());
   for (std::size_t r = 0; r < cycles.size(); ++r) {
-    if (mean_sub_edge(dcel, cycles[r]) >= kDenseShare * a) continue;
+    if (!dense[r]) continue;
     std::vector<Point2> others;
     for (std::size_t o = 0; o < cycles.size(); ++o)
       if (o != r) others.push_back(dcel.point(dcel.origin(cycles[o][0])));

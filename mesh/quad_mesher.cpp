@@ -308,16 +308,62 @@ void check_time_limit(const MeshOptions& options) {
                                " must be >= 0 (0: all cores)");
 }
 
-/// The pipeline up to the finished DCEL, under the caller's deadline.
+/// A mesh whose shortest edge is below this share of its bounding box's diagonal has nodes a
+/// rounding apart (meshcheck reads them as one place: its tolerance is 2e-9 of the diagonal).
+constexpr double kMinEdgeShare = 1e-8;
+
+/// Whether every edge of every face is at least kMinEdgeShare of the diagonal long.
+bool edges_resolvable(const Dcel& dcel) {
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (std::uint32_t n = 0; n < dcel.node_capacity(); ++n) {
+    const Point2 p = dcel.point(NodeId{n});
+    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  }
+  const double least = kMinEdgeShare * std::hypot(xmax - xmin, ymax - ymin);
+  for (std::uint32_t h = 0; h < dcel.halfedge_capacity(); h += 2) {
+    const HalfedgeId he{h};
+    if (dcel.is_removed(he)) continue;
+    const Point2 a = dcel.point(dcel.origin(he)), b = dcel.point(dcel.target(he));
+    if (std::hypot(b.x - a.x, b.y - a.y) < least) return false;
+  }
+  return true;
+}
+
+Dcel build_dcel_once(const geometry::Polygon& polygon, const MeshOptions& options,
+                     StageTimes* times, const StageCallback& on_stage,
+                     const StageObserver& observer, bool& layered);
+
+/// The pipeline up to the finished DCEL, under the caller's deadline. Where the boundary layers
+/// left a place that the later stages could fill only with nodes a rounding apart (a campaign's
+/// thin hole in a dense ellipse: two nodes 4e-10 apart), the polygon is meshed again without
+/// them (the discarded run's time is reported as "discarded_layered_run").
 Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, StageTimes* times,
                 const StageCallback& on_stage, const StageObserver& observer) {
+  bool layered = false;
+  Dcel dcel = build_dcel_once(polygon, options, times, on_stage, observer, layered);
+  if (!layered || edges_resolvable(dcel)) return dcel;
+  MeshOptions plain = options;
+  plain.layers = false;
+  const double discarded = times ? times->total() : 0.0;
+  if (times) times->stages.clear();
+  Dcel again = build_dcel_once(polygon, plain, times, on_stage, observer, layered);
+  if (times) times->stages.emplace_back("discarded_layered_run", discarded);
+  return again;
+}
+
+/// One run of the pipeline; `layered` says whether the boundary layers built any layer.
+Dcel build_dcel_once(const geometry::Polygon& polygon, const MeshOptions& options,
+                     StageTimes* times, const StageCallback& on_stage,
+                     const StageObserver& observer, bool& layered) {
   check_size(polygon, options);
   Dcel dcel;
   stage(times, on_stage, observer, dcel, "subdivide_boundary",
         [&] { dcel = make_boundary_dcel(polygon, plan_boundary(polygon, options.size)); });
+  layered = false;
   if (options.layers)
     stage(times, on_stage, observer, dcel, "add_boundary_layers",
-          [&] { (void)add_boundary_layers(dcel, options.size); });
+          [&] { layered = add_boundary_layers(dcel, options.size).rings > 0; });
   stage(times, on_stage, observer, dcel, "decompose_convex",
         [&] { decompose_convex(dcel, options); });
   stage(times, on_stage, observer, dcel, "split_faces", [&] { split_faces(dcel, options); });

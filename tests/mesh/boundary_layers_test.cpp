@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "geometry/polygon_io.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/validate.hpp"
 #include "mesh/boundary_subdivision.hpp"
@@ -140,11 +142,8 @@ TEST(AddBoundaryLayers, TheMeshIsFarBetterForThem) {
   EXPECT_NEAR(without.scaled_jacobian.mean, 0.83418, 1e-5);
 }
 
-TEST(AddBoundaryLayers, ADenseArcIsLayeredAndTheSquaresSidesAreNot) {
-  // The unit square whose top side is an arc sampled by 200 sub-edges (0.005 apart) at a = 0.05:
-  // the ring is dense on average; the arc gets layers, its three straight sides (60 plain cells)
-  // none, and where a cell near a corner would fold, it is dropped, the layer stepping down to
-  // the ring there.
+/// The unit square whose top side is an arc sampled by 200 sub-edges (0.005 apart).
+geometry::Polygon square_with_dense_arc() {
   geometry::RawRing ring;
   ring.points = {{0, 0}, {1, 0}, {1, 1}};
   for (int i = 1; i < 200; ++i) {
@@ -152,25 +151,50 @@ TEST(AddBoundaryLayers, ADenseArcIsLayeredAndTheSquaresSidesAreNot) {
     ring.points.push_back({1.0 - t, 1.0 + 0.15 * std::sin(std::numbers::pi * t)});
   }
   ring.points.push_back({0, 1});
-  const geometry::Polygon p = polygon_of({ring});
-  Dcel d = boundary_dcel(p, 0.05);
-  const BoundaryLayerStats s = add_boundary_layers(d, 0.05);
+  return polygon_of({ring});
+}
+
+TEST(AddBoundaryLayers, AnOuterRingWithCornersOnlyWhenMuchFinerThanA) {
+  // The outer ring, with four corners: at a = 0.05 its mean sub-edge is 0.31 a, not below
+  // 0.125 a, so it is left alone; at a = 0.2 (0.08 a) the arc is layered and the square's
+  // sides, stretches of plain cells, are not; where a cell near a corner would fold, it is
+  // dropped and the layer steps down to the ring there.
+  const geometry::Polygon p = square_with_dense_arc();
+  Dcel coarse = boundary_dcel(p, 0.05);
+  EXPECT_EQ(add_boundary_layers(coarse, 0.05).rings, 0u);
+  Dcel d = boundary_dcel(p, 0.2);
+  const BoundaryLayerStats s = add_boundary_layers(d, 0.2);
+  EXPECT_EQ(d.check_invariants(), "");
   EXPECT_EQ(s.rings, 1u);
   EXPECT_GE(s.layers, 1u);
   EXPECT_EQ(strictly_convex_quads(d), s.quads);
   MeshOptions options;
-  options.size = 0.05;
+  options.size = 0.2;
   options.threads = 1;
   const QualityReport with = mesh_quality(mesh_polygon(p, options).mesh);
   options.layers = false;
   const QualityReport without = mesh_quality(mesh_polygon(p, options).mesh);
   EXPECT_EQ(with.invalid, 0u);
-  EXPECT_GT(with.scaled_jacobian.min, 0.5);
-  // Golden: p01 and mean with the layers and without.
-  EXPECT_NEAR(with.scaled_jacobian.p01, 0.721, 1e-3);
-  EXPECT_NEAR(without.scaled_jacobian.p01, 0.262, 1e-3);
-  EXPECT_NEAR(with.scaled_jacobian.mean, 0.9100, 1e-4);
-  EXPECT_NEAR(without.scaled_jacobian.mean, 0.8801, 1e-4);
+  // Golden: min, p01 and mean with the layers and without.
+  EXPECT_NEAR(with.scaled_jacobian.min, 0.5583, 1e-4);
+  EXPECT_NEAR(without.scaled_jacobian.min, 0.0011, 1e-4);
+  EXPECT_NEAR(with.scaled_jacobian.p01, 0.6188, 1e-4);
+  EXPECT_NEAR(without.scaled_jacobian.p01, 0.0017, 1e-4);
+  EXPECT_NEAR(with.scaled_jacobian.mean, 0.8292, 1e-4);
+  EXPECT_NEAR(without.scaled_jacobian.mean, 0.4404, 1e-4);
+}
+
+TEST(AddBoundaryLayers, ASquareLakeWithGradedSidesKeepsItsGrid) {
+  // A campaign input: a square lake of 296 vertices, 5 to 8 times finer than a = 0.01, whose
+  // corners keep it out of the layers; the mesh is the perfect grid it was.
+  const auto p = geometry::validate(geometry::read_polygon(std::string(QUADRA_TEST_SOURCE_DIR) +
+                                                           "/data/good/square_lake_graded.poly.txt"))
+                     .polygon;
+  MeshOptions options;
+  options.size = 0.01;
+  const QualityReport q = mesh_quality(mesh_polygon(p, options).mesh);
+  EXPECT_EQ(q.invalid, 0u);
+  EXPECT_EQ(q.scaled_jacobian.min, 1.0);
 }
 
 TEST(AddBoundaryLayers, CoarseRingsAreLeftAlone) {
