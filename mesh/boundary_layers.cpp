@@ -70,7 +70,7 @@ constexpr double kClearance = 1.0 / 3.0;
 constexpr double kMinMergedShare = 0.5;
 /// Runs of at least this many plain cells in a row are coarse stretches, not layered (with 3 the
 /// square with three dense lakes at 1e4: min 0.673 → 0.566, p01 −0.006; no limit: the arc on a
-/// square of AddBoundaryLayers.ADenseArcIsLayeredAndTheSquaresSidesAreNot p01 0.721 → 0.641).
+/// square at a = 0.05, layered before kCornerTriggerShare, p01 0.721 → 0.641).
 constexpr std::size_t kMaxPlainRun = 6;
 /// A layer quad's edges span at least this many ulps of its coordinates (resolvable).
 constexpr double kMinUlpsPerEdge = 1024.0;
