@@ -25,6 +25,7 @@
 #include "mesh/meshcheck_support.hpp"
 #include "mesh/polygon_generators.hpp"
 #include "mesh/quad_mesher.hpp"
+#include "mesh/quality.hpp"
 
 namespace quadra::mesh {
 namespace {
@@ -285,6 +286,34 @@ TEST(DegenerateCorpus, ChordsKeepTheirClearanceOnNearlyCollinearCoastlines) {
        {std::pair{"norway_resampled_fillface.poly.txt", 0.4},
         std::pair{"britain_nearcollinear_dupnodes.poly.txt", 0.022708570187449956}})
     EXPECT_EQ(run_input(name, geometry::read_polygon(kCorpus + name), {0, 0}, {a}), 1) << name;
+}
+
+/// The campaign of 2026-12-25: with boundary layers this ellipse's thin hole left a place filled
+/// with two nodes 4e-10 apart (meshcheck: two nodes in one place); the layered mesh is now
+/// discarded for one without layers, which meshcheck passes.
+TEST(DegenerateCorpus, LayersLeavingNodesARoundingApartAreDiscarded) {
+  const std::string path =
+      std::string(QUADRA_TEST_SOURCE_DIR) + "/data/campaign/ellipse_thin_hole.poly.txt";
+  const geometry::Polygon p = geometry::validate(geometry::read_polygon(path)).polygon;
+  MeshOptions options;
+  options.size = 0.043416090351643566;
+  const MeshResult r = mesh_polygon(p, options);
+  const auto& stages = r.times.stages;
+  EXPECT_TRUE(std::any_of(stages.begin(), stages.end(),
+                          [](const auto& s) { return s.first == "discarded_layered_run"; }));
+  // Every quad edge at least 1e-8 of the diagonal (meshcheck's one place is 2e-9 of it).
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (const Point2& q : r.mesh.nodes)
+    xmin = std::min(xmin, q.x), xmax = std::max(xmax, q.x), ymin = std::min(ymin, q.y),
+    ymax = std::max(ymax, q.y);
+  double shortest = INFINITY;
+  for (const auto& q : r.mesh.quads)
+    for (int k = 0; k < 4; ++k) {
+      const Point2 a = r.mesh.nodes[q[k]], b = r.mesh.nodes[q[(k + 1) % 4]];
+      shortest = std::min(shortest, std::hypot(b.x - a.x, b.y - a.y));
+    }
+  EXPECT_GE(shortest, 1e-8 * std::hypot(xmax - xmin, ymax - ymin));
+  EXPECT_EQ(mesh_quality(r.mesh).invalid, 0u);
 }
 
 /// Smallest and largest size a the mesher takes, and the sizes it refuses with their messages.
