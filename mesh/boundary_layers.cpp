@@ -290,6 +290,105 @@ bool in_quad(const std::vector<Point2>& pts, const std::array<std::uint32_t, 4>&
   return true;
 }
 
+/// One cell's part of a layer: its quads and segments.
+struct Piece {
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  std::vector<Segment> segs;   ///< radials at both ends, inner segments
+  std::vector<Segment> outer;  ///< its edges of the new ring
+  std::vector<double> width;   ///< their clearance scales
+};
+
+/// Drops stretches of kMaxPlainRun or more plain cells in a row: coarse parts of the ring, left
+/// as they are (a layer of thin quads along them would only make the ring left to mesh less
+/// regular).
+void drop_coarse_stretches(const std::vector<Cell>& cells, std::vector<char>& kept) {
+  const std::size_t count = cells.size();
+  const std::size_t start = std::size_t(
+      std::find_if(cells.begin(), cells.end(), [](const Cell& c) { return c.count == 4; }) -
+      cells.begin());
+  for (std::size_t i = 0; i < count;) {  // runs of plain cells, from the first pair on
+    if (cells[(start + i) % count].count == 4) {
+      ++i;
+      continue;
+    }
+    std::size_t run = 0;
+    while (i + run < count && cells[(start + i + run) % count].count == 1) ++run;
+    if (run >= kMaxPlainRun)
+      for (std::size_t d = 0; d < run; ++d) kept[(start + i + d) % count] = 0;
+    i += run;
+  }
+}
+
+/// A piece on its own: strictly convex, resolvable quads, segments clear of the mesh and the
+/// earlier layers, outer edges with their clearance, no other ring inside.
+bool piece_fits(const LayerSet& set, const Piece& pc, const std::vector<Point2>& others) {
+  const std::vector<Point2>& pts = set.points;
+  for (const auto& q : pc.quads)
+    if (!strictly_convex(pts, q) || !resolvable(pts, q)) return false;
+  for (const Segment& sg : pc.segs)
+    if (!set.clear(sg, 0.0)) return false;
+  for (std::size_t j = 0; j < pc.outer.size(); ++j)
+    if (!set.clear(pc.outer[j], kClearance * pc.width[j])) return false;
+  for (const Point2& o : others)
+    for (const auto& q : pc.quads)
+      if (in_quad(pts, q, o)) return false;
+  return true;
+}
+
+/// The kept pieces against each other: where two meet (not at a shared end), the later goes.
+void drop_crossing_pieces(const std::vector<Point2>& pts, const std::vector<Piece>& pieces,
+                          std::vector<char>& kept) {
+  std::vector<std::pair<BBox, std::uint32_t>> boxes;
+  std::vector<std::pair<Segment, std::uint32_t>> all;  // segment, cell
+  for (std::uint32_t c = 0; c < pieces.size(); ++c) {
+    if (!kept[c]) continue;
+    for (const auto* list : {&pieces[c].segs, &pieces[c].outer})
+      for (const Segment& sg : *list) {
+        boxes.push_back({box_of(pts[sg.p], pts[sg.q]), std::uint32_t(all.size())});
+        all.push_back({sg, c});
+      }
+  }
+  const bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree(boxes);
+  for (std::uint32_t j = 0; j < all.size(); ++j) {
+    const auto& [x, cx] = all[j];
+    if (!kept[cx]) continue;
+    for (auto it = tree.qbegin(bgi::intersects(box_of(pts[x.p], pts[x.q]))); it != tree.qend();
+         ++it) {
+      const auto& [y, cy] = all[it->second];
+      if (cy == cx || !kept[cy]) continue;
+      if (x.p == y.p || x.p == y.q || x.q == y.p || x.q == y.q) continue;
+      if (geometry::segments_intersect(pts[x.p], pts[x.q], pts[y.p], pts[y.q]))
+        kept[std::max(cx, cy)] = 0;
+    }
+  }
+}
+
+/// The layer of the kept pieces: their quads, and as its ring their stations, and where a cell
+/// is dropped, a step down to the old ring (the next kept cell's first station is then reached
+/// by a step up).
+Layer assemble_layer(const std::vector<std::uint32_t>& ring, const std::vector<Cell>& cells,
+                     const std::vector<std::uint32_t>& station,
+                     const std::vector<std::size_t>& first_station,
+                     const std::vector<Piece>& pieces, const std::vector<char>& kept) {
+  const std::size_t n = ring.size(), cell_count = cells.size();
+  Layer layer;
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    const bool prev_kept = kept[(c + cell_count - 1) % cell_count];
+    const std::size_t k = first_station[c];
+    if (kept[c]) {
+      if (!prev_kept) layer.outer.push_back(ring[cells[c].first]);
+      layer.outer.push_back(station[k]);
+      if (cells[c].count == 4) layer.outer.push_back(station[k + 1]);
+      for (const auto& q : pieces[c].quads) layer.quads.push_back(q);
+      continue;
+    }
+    if (prev_kept) layer.outer.push_back(station[k]);
+    for (std::uint32_t d = 0; d < cells[c].count; ++d)
+      layer.outer.push_back(ring[(cells[c].first + d) % n]);
+  }
+  return layer;
+}
+
 /// One layer on `ring` (point ids in set.points), or an empty layer where none is valid.
 /// others: one point of every other ring (none may lie in a new quad).
 Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double a,
@@ -346,12 +445,6 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
     }
   }
   const std::size_t m = station.size(), cell_count = cells.size();
-  struct Piece {
-    std::vector<std::array<std::uint32_t, 4>> quads;
-    std::vector<Segment> segs;   // radials at both ends, inner segments
-    std::vector<Segment> outer;  // its edges of the new ring
-    std::vector<double> width;   // their clearance scales
-  };
   std::vector<Piece> pieces(cell_count);
   for (std::size_t c = 0; c < cell_count; ++c) {
     const Cell& cell = cells[c];
@@ -386,89 +479,18 @@ Layer build_layer(LayerSet& set, const std::vector<std::uint32_t>& ring, double 
                        Segment{m1, m2}, Segment{m1, s0}, Segment{m2, s1}})
       pc.segs.push_back(sg);
   }
-  // Stretches of kMaxPlainRun or more plain cells in a row are coarse: left as they are (a layer
-  // of thin quads along them would only make the ring left to mesh less regular).
   std::vector<char> kept(cell_count, 1);
-  {
-    const std::size_t start = std::size_t(
-        std::find_if(cells.begin(), cells.end(), [](const Cell& c) { return c.count == 4; }) -
-        cells.begin());
-    for (std::size_t i = 0; i < cell_count;) {  // runs of plain cells, from the first pair on
-      const std::size_t c = (start + i) % cell_count;
-      if (cells[c].count == 4) {
-        ++i;
-        continue;
-      }
-      std::size_t run = 0;
-      while (i + run < cell_count && cells[(start + i + run) % cell_count].count == 1) ++run;
-      if (run >= kMaxPlainRun)
-        for (std::size_t d = 0; d < run; ++d) kept[(start + i + d) % cell_count] = 0;
-      i += run;
-    }
-  }
-  // Each piece on its own: strictly convex quads, segments clear of the mesh and the earlier
-  // layers, outer edges with their clearance, no other ring inside.
-  for (std::size_t c = 0; c < cell_count; ++c) {
-    if (!kept[c]) continue;
-    const Piece& pc = pieces[c];
-    bool ok = true;
-    for (const auto& q : pc.quads) ok = ok && strictly_convex(pts, q) && resolvable(pts, q);
-    for (const Segment& sg : pc.segs) ok = ok && set.clear(sg, 0.0);
-    for (std::size_t j = 0; ok && j < pc.outer.size(); ++j)
-      ok = set.clear(pc.outer[j], kClearance * pc.width[j]);
-    for (std::size_t o = 0; ok && o < others.size(); ++o)
-      for (const auto& q : pc.quads) ok = ok && !in_quad(pts, q, others[o]);
-    kept[c] = ok;
-  }
-  // The kept pieces against each other: where two meet (not at a shared end), the later goes.
-  {
-    std::vector<std::pair<BBox, std::uint32_t>> boxes;
-    std::vector<std::pair<Segment, std::uint32_t>> all;  // segment, cell
-    for (std::uint32_t c = 0; c < cell_count; ++c) {
-      if (!kept[c]) continue;
-      for (const auto* list : {&pieces[c].segs, &pieces[c].outer})
-        for (const Segment& sg : *list) {
-          boxes.push_back({box_of(pts[sg.p], pts[sg.q]), std::uint32_t(all.size())});
-          all.push_back({sg, c});
-        }
-    }
-    const bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::quadratic<16>> tree(boxes);
-    for (std::uint32_t j = 0; j < all.size(); ++j) {
-      const auto& [x, cx] = all[j];
-      if (!kept[cx]) continue;
-      for (auto it = tree.qbegin(bgi::intersects(box_of(pts[x.p], pts[x.q]))); it != tree.qend();
-           ++it) {
-        const auto& [y, cy] = all[it->second];
-        if (cy == cx || !kept[cy]) continue;
-        if (x.p == y.p || x.p == y.q || x.q == y.p || x.q == y.q) continue;
-        if (geometry::segments_intersect(pts[x.p], pts[x.q], pts[y.p], pts[y.q]))
-          kept[std::max(cx, cy)] = 0;
-      }
-    }
-  }
+  drop_coarse_stretches(cells, kept);
+  for (std::size_t c = 0; c < cell_count; ++c)
+    kept[c] = kept[c] && piece_fits(set, pieces[c], others);
+  drop_crossing_pieces(pts, pieces, kept);
   std::size_t kept_pairs = 0;
   for (std::size_t c = 0; c < cell_count; ++c) kept_pairs += kept[c] && cells[c].count == 4;
   if (double(4 * kept_pairs) < kMinMergedShare * double(n)) {
     pts.resize(first_new);
     return {};
   }
-  // The new ring: the kept cells' stations, and where a cell is dropped, a step down to the old
-  // ring (the next kept cell's first station is then reached by a step up).
-  Layer layer;
-  for (std::size_t c = 0; c < cell_count; ++c) {
-    const bool prev_kept = kept[(c + cell_count - 1) % cell_count];
-    const std::size_t k = first_station[c];
-    if (kept[c]) {
-      if (!prev_kept) layer.outer.push_back(ring[cells[c].first]);
-      layer.outer.push_back(station[k]);
-      if (cells[c].count == 4) layer.outer.push_back(station[k + 1]);
-      for (const auto& q : pieces[c].quads) layer.quads.push_back(q);
-      continue;
-    }
-    if (prev_kept) layer.outer.push_back(station[k]);
-    for (std::uint32_t d = 0; d < cells[c].count; ++d)
-      layer.outer.push_back(ring[(cells[c].first + d) % n]);
-  }
+  Layer layer = assemble_layer(ring, cells, station, first_station, pieces, kept);
   std::vector<Segment> accepted;
   for (std::size_t c = 0; c < cell_count; ++c) {
     if (!kept[c]) continue;
