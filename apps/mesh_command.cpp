@@ -39,7 +39,7 @@ struct MeshArgs {
   std::string output;
   std::string weights;
   bool no_rotate = false;
-  bool no_layers = false;  ///< --no-layers: no graded layers around dense holes
+  bool no_layers = false;  ///< --no-layers: no graded layers along dense rings
   bool no_smooth = false;
   int smooth_iterations = mesh::MeshOptions{}.smoothing_iterations;
   int threads = 0;  ///< --threads N: threads of split and fill planning, smoothing (0: all cores)
@@ -245,7 +245,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("--weights", args->weights, "Splitting cost weights c1,c2,c3,c4");
   cmd->add_flag("--no-layers", args->no_layers,
-                "Skip the graded layers of quads around holes subdivided much finer than a");
+                "Skip the graded layers of quads along rings subdivided much finer than a");
   cmd->add_flag("--no-rotate", args->no_rotate,
                 "Skip the edge rotations that even node valences before smoothing");
   cmd->add_flag("--no-smooth", args->no_smooth, "Skip smoothing");

@@ -16,8 +16,9 @@
 //    parity (N − K = 2 × the pairs) and the domain's boundary stays even;
 //  * places: a template node u sub-edges along the ring and v local spacings (the mean of the
 //    four sub-edges around) off it, along the sum of the four sub-edges' left normals;
-//  * checks, all or nothing for the layer (LayerSet, build_layer); then the next layer starts
-//    from the new ring, while its mean spacing is below kDenseShare·a.
+//  * checks, cell by cell (piece_fits, drop_crossing_pieces): a cell that fails is dropped and
+//    the new ring steps down to the old one there; then the next layer starts from the new ring,
+//    while its mean spacing is below kDenseShare·a.
 // The layers are kept as point lists until every ring is done, and the dcel is rebuilt once:
 // the rings with each layered ring's outermost layer ring in its place, then the layers' quads
 // by add_face, the original sub-edges given back their tags and attributes.
@@ -48,7 +49,7 @@ namespace bgi = boost::geometry::index;
 using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using BBox = bg::model::box<BPoint>;
 
-/// A hole is layered while its mean sub-edge is below this share of a: above it the spacing is
+/// A ring is layered while its mean sub-edge is below this share of a: above it the spacing is
 /// within a factor 2.5 of a, which the decomposition's chords grade on their own.
 constexpr double kDenseShare = 0.55;
 /// The outer ring, and any ring with a corner (a turn over kMaxCellTurnDeg), is layered only
@@ -59,13 +60,15 @@ constexpr double kDenseShare = 0.55;
 /// the centre; a square lake with graded sides: a perfect grid without, min 0.000 with, steps
 /// at its corners) while smooth lakes gained at any density.
 constexpr double kCornerTriggerShare = 0.125;
-/// A 3:1 cell's three sub-edges are together at most this many a long.
+/// A pair's four sub-edges are together at most twice this many a long (each of its two outer
+/// edges about this long at most).
 constexpr double kMaxCellSpan = 1.25;
-/// ... and turn by at most this at each of its two inner nodes (degrees).
+/// ... and turn by at most this at each of its three inner nodes (degrees).
 constexpr double kMaxCellTurnDeg = 40.0;
-/// A layer's outer edges keep this share of their cells' width from every other edge.
+/// A layer's outer edges keep this share of the least of their span and their ends' heights
+/// from every other edge.
 constexpr double kClearance = 1.0 / 3.0;
-/// A layer must turn at least this share of its ring's sub-edges into 3:1 cells (else the ring
+/// A layer must turn at least this share of its ring's sub-edges into kept pairs (else the ring
 /// is too jagged or already near a, and the layer would add quads for little coarsening).
 constexpr double kMinMergedShare = 0.5;
 /// Runs of at least this many plain cells in a row are coarse stretches, not layered (with 3 the
@@ -77,7 +80,7 @@ constexpr double kMinUlpsPerEdge = 1024.0;
 /// A layer's outer ring has at least this many nodes (a smaller ring is left to the
 /// decomposition, which meshes a hole a few a around without fans).
 constexpr std::size_t kMinStations = 6;
-/// Most layers around one hole (9 layers coarsen 3^9 ≈ 2e4 times).
+/// Most layers along one ring (9 layers coarsen 2^9 = 512 times).
 constexpr int kMaxLayers = 9;
 
 Point2 sub(Point2 p, Point2 q) { return {p.x - q.x, p.y - q.y}; }
@@ -112,8 +115,8 @@ BBox box_of(Point2 p, Point2 q, double grow = 0.0) {
           {std::max(p.x, q.x) + grow, std::max(p.y, q.y) + grow}};
 }
 
-/// Every point and accepted segment of all layers built so far (over all holes), with an rtree
-/// of the segments; points [0, mesh_nodes) are the dcel's nodes (same ids).
+/// Every point and accepted segment of all layers built so far (over all rings), with an rtree
+/// per layer of the segments; points [0, mesh_nodes) are the dcel's nodes (same ids).
 class LayerSet {
  public:
   LayerSet(const Dcel& dcel) : dcel_(dcel), index_(dcel) {
@@ -514,7 +517,7 @@ bool has_corner(const Dcel& dcel, const std::vector<HalfedgeId>& cycle) {
   return false;
 }
 
-/// The node ids of a cycle from half-edge h on.
+/// The half-edges of a cycle from h0 on.
 std::vector<HalfedgeId> cycle_of(const Dcel& dcel, HalfedgeId h0) {
   std::vector<HalfedgeId> out;
   HalfedgeId h = h0;
@@ -525,6 +528,7 @@ std::vector<HalfedgeId> cycle_of(const Dcel& dcel, HalfedgeId h0) {
   return out;
 }
 
+/// The mean length of a cycle's half-edges.
 double mean_sub_edge(const Dcel& dcel, const std::vector<HalfedgeId>& cycle) {
   double sum = 0.0;
   for (HalfedgeId h : cycle)
@@ -532,9 +536,9 @@ double mean_sub_edge(const Dcel& dcel, const std::vector<HalfedgeId>& cycle) {
   return sum / double(cycle.size());
 }
 
-/// The layers of one hole (its cycle, the domain on the left), until the spacing reaches
+/// The layers of one ring (its cycle, the domain on the left), until the spacing reaches
 /// kDenseShare·a or a layer is rejected.
-std::vector<Layer> layer_hole(LayerSet& set, const Dcel& dcel, const std::vector<HalfedgeId>& cycle,
+std::vector<Layer> layer_ring(LayerSet& set, const Dcel& dcel, const std::vector<HalfedgeId>& cycle,
                               double a, const std::vector<Point2>& others) {
   std::vector<std::uint32_t> ring;
   for (HalfedgeId h : cycle) ring.push_back(dcel.origin(h).idx());
@@ -551,6 +555,68 @@ std::vector<Layer> layer_hole(LayerSet& set, const Dcel& dcel, const std::vector
     layers.push_back(std::move(layer));
   }
   return layers;
+}
+
+/// The dcel rebuilt with the layers: the rings as the remaining face's boundary (each layered
+/// ring's outermost layer ring in its place), then the layered rings' nodes and the layers' quads
+/// face by face (outermost layer first), then the original sub-edges given back their tags and
+/// attributes and the input vertices their marks. Counts what it adds into stats.
+Dcel rebuild(Dcel& dcel, const std::vector<std::vector<HalfedgeId>>& cycles,
+             const std::vector<std::vector<Layer>>& layers, const LayerSet& set,
+             BoundaryLayerStats& stats) {
+  auto ring_attr = dcel.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
+  auto line_attr = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  auto input_attr = dcel.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
+  std::vector<std::vector<Point2>> rings(cycles.size());
+  std::vector<std::vector<std::uint32_t>> tags(cycles.size()), ids(cycles.size());
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    if (layers[r].empty()) {
+      for (HalfedgeId h : cycles[r]) {
+        ids[r].push_back(dcel.origin(h).idx());
+        tags[r].push_back(dcel.boundary_tag(h));
+      }
+    } else {
+      ids[r] = layers[r].back().outer;
+      tags[r].assign(ids[r].size(), kNoTag);
+    }
+    for (std::uint32_t k : ids[r]) rings[r].push_back(set.points[k]);
+  }
+  Dcel out = Dcel::from_rings(rings, tags);
+  auto out_ring = out.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
+  auto out_line = out.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
+  auto out_input = out.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
+  // Point id -> node of out (the rings' nodes come first, in ring order).
+  std::vector<NodeId> node(set.points.size());
+  std::uint32_t next = 0;
+  for (const auto& r : ids)
+    for (std::uint32_t k : r) node[k] = NodeId{next++};
+  for (std::size_t r = 0; r < cycles.size(); ++r) {
+    if (layers[r].empty()) continue;
+    ++stats.rings;
+    stats.layers += std::uint32_t(layers[r].size());
+    auto ensure = [&](std::uint32_t k) {
+      if (!node[k].valid()) node[k] = out.add_node(set.points[k]);
+      return node[k];
+    };
+    for (auto layer = layers[r].rbegin(); layer != layers[r].rend(); ++layer)
+      for (const auto& q : layer->quads) {
+        const std::array<NodeId, 4> nq{ensure(q[0]), ensure(q[1]), ensure(q[2]), ensure(q[3])};
+        out.add_face(nq);
+        ++stats.quads;
+      }
+  }
+  for (const auto& cycle : cycles)
+    for (HalfedgeId h : cycle) {
+      const NodeId a = node[dcel.origin(h).idx()], b = node[dcel.target(h).idx()];
+      out_input[a] = input_attr[dcel.origin(h)];
+      const HalfedgeId w = out.find_halfedge(a, b);
+      for (auto [o, v] : {std::pair{h, w}, std::pair{dcel.twin(h), out.twin(w)}}) {
+        out.set_boundary_tag(v, dcel.boundary_tag(o));
+        out_ring[v] = ring_attr[o];
+        out_line[v] = line_attr[o];
+      }
+    }
+  return out;
 }
 
 }  // namespace
@@ -581,75 +647,12 @@ BoundaryLayerStats add_boundary_layers(Dcel& dcel, double a) {
     std::vector<Point2> others;
     for (std::size_t o = 0; o < cycles.size(); ++o)
       if (o != r) others.push_back(dcel.point(dcel.origin(cycles[o][0])));
-    layers[r] = layer_hole(set, dcel, cycles[r], a, others);
+    layers[r] = layer_ring(set, dcel, cycles[r], a, others);
   }
   if (std::all_of(layers.begin(), layers.end(), [](const auto& l) { return l.empty(); }))
     return stats;
 
-  // Rebuild: the rings as the remaining face's boundary (each layered hole's outermost layer
-  // ring instead of the hole), then the holes' nodes and the layers' quads face by face.
-  auto ring_attr = dcel.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
-  auto line_attr = dcel.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
-  auto input_attr = dcel.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
-  std::vector<std::vector<Point2>> rings(cycles.size());
-  std::vector<std::vector<std::uint32_t>> tags(cycles.size()), ids(cycles.size());
-  for (std::size_t r = 0; r < cycles.size(); ++r) {
-    if (layers[r].empty()) {
-      for (HalfedgeId h : cycles[r]) {
-        ids[r].push_back(dcel.origin(h).idx());
-        tags[r].push_back(dcel.boundary_tag(h));
-      }
-    } else {
-      ids[r] = layers[r].back().outer;
-      tags[r].assign(ids[r].size(), kNoTag);
-    }
-    for (std::uint32_t k : ids[r]) rings[r].push_back(set.points[k]);
-  }
-  Dcel out = Dcel::from_rings(rings, tags);
-  auto out_ring = out.halfedge_attribute<std::uint32_t>(kRingAttribute, kNoTag);
-  auto out_line = out.halfedge_attribute<std::uint32_t>(kLineAttribute, kNoTag);
-  auto out_input = out.node_attribute<std::uint32_t>(kInputVertexAttribute, kNoTag);
-  // Point id -> node of out (the rings' nodes come first, in ring order).
-  std::vector<NodeId> node(set.points.size());
-  {
-    std::uint32_t next = 0;
-    for (const auto& r : ids)
-      for (std::uint32_t k : r) node[k] = NodeId{next++};
-  }
-  auto copy_edge = [&](HalfedgeId old_h, HalfedgeId new_h) {
-    for (auto [o, w] : {std::pair{old_h, new_h}, std::pair{dcel.twin(old_h), out.twin(new_h)}}) {
-      out.set_boundary_tag(w, dcel.boundary_tag(o));
-      out_ring[w] = ring_attr[o];
-      out_line[w] = line_attr[o];
-    }
-  };
-  for (std::size_t r = 0; r < cycles.size(); ++r) {
-    if (!layers[r].empty()) continue;
-    for (HalfedgeId h : cycles[r]) {
-      out_input[node[dcel.origin(h).idx()]] = input_attr[dcel.origin(h)];
-      copy_edge(h, out.find_halfedge(node[dcel.origin(h).idx()], node[dcel.target(h).idx()]));
-    }
-  }
-  for (std::size_t r = 0; r < cycles.size(); ++r) {
-    if (layers[r].empty()) continue;
-    ++stats.rings;
-    stats.layers += std::uint32_t(layers[r].size());
-    auto ensure = [&](std::uint32_t k) {
-      if (!node[k].valid()) node[k] = out.add_node(set.points[k]);
-      return node[k];
-    };
-    for (auto layer = layers[r].rbegin(); layer != layers[r].rend(); ++layer)
-      for (const auto& q : layer->quads) {
-        const std::array<NodeId, 4> nq{ensure(q[0]), ensure(q[1]), ensure(q[2]), ensure(q[3])};
-        out.add_face(nq);
-        ++stats.quads;
-      }
-    for (HalfedgeId h : cycles[r]) {
-      out_input[node[dcel.origin(h).idx()]] = input_attr[dcel.origin(h)];
-      copy_edge(h, out.find_halfedge(node[dcel.origin(h).idx()], node[dcel.target(h).idx()]));
-    }
-  }
-  dcel = std::move(out);
+  dcel = rebuild(dcel, cycles, layers, set, stats);
   return stats;
 }
 

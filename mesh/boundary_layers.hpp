@@ -14,15 +14,16 @@ struct BoundaryLayerStats {
   std::uint32_t quads = 0;   ///< quads in the layers
 };
 
-/// Along every ring (outer or hole) whose sub-edges are on average shorter than 0.55·a, builds
-/// layers of quads into the domain, each coarsening its inner ring 2:1 where four consecutive
-/// sub-edges span at most 2.5·a and turn little (a 2-to-1 transition of five quads), 1:1
-/// elsewhere (one quad), until the mean spacing reaches 0.55·a or a layer would not be valid. A
-/// layer is taken only if every quad is strictly convex (exact orientation), no new edge meets an
-/// edge of the mesh or of an earlier layer (exact segment tests through rtrees), the new outer
-/// ring keeps a clearance of a third of its spacing from every other edge, and no other ring
-/// lies inside it; otherwise that ring keeps the layers it has. The rest of the pipeline then
-/// meshes the domain bounded by each ring's outermost layer ring, whose spacing is near a.
+/// Along every ring subdivided much finer than a (a smooth hole whose mean sub-edge is under
+/// 0.55·a; the outer ring, or a ring with a corner over 40°, under a/8), builds layers of quads
+/// into the domain, each coarsening its inner ring 2:1 where four consecutive sub-edges span at
+/// most 2.5·a and turn little (a 2-to-1 transition of five quads), 1:1 elsewhere (one quad),
+/// until the mean spacing reaches 0.55·a or a layer would coarsen too little. Each cell is
+/// checked on its own: its quads strictly convex (exact orientation), its edges meeting no edge
+/// of the mesh or of an earlier layer (exact segment tests through rtrees), its outer edges
+/// keeping a clearance, no other ring inside; a cell that fails, or a stretch of six plain cells
+/// or more, is dropped, and the new ring steps down to the old one there. The rest of the
+/// pipeline then meshes the domain bounded by each ring's outermost layer ring.
 /// Input: the dcel of make_boundary_dcel (one bounded face, its holes as inner cycles), a > 0.
 /// Output: the dcel with the layers' quads as faces of their own and the remaining face's rings
 /// replaced by the layers' outer rings; the rings' sub-edges keep their tags and attributes.

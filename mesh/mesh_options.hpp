@@ -17,9 +17,9 @@ struct CostWeights {
 struct MeshOptions {
   double size = 0.0;    ///< target element size a (polygon units), > 0
   CostWeights weights;  ///< splitting cost weights
-  bool layers = true;  ///< graded layers around densely subdivided holes (mesh/boundary_layers.hpp)
-  bool rotate = true;  ///< rotate edges where that evens node valences (mesh/edge_rotation.hpp)
-  bool smooth = true;  ///< run validity-guarded smoothing (DESIGN §7)
+  bool layers = true;   ///< graded layers along densely subdivided rings (mesh/boundary_layers.hpp)
+  bool rotate = true;   ///< rotate edges where that evens node valences (mesh/edge_rotation.hpp)
+  bool smooth = true;   ///< run validity-guarded smoothing (DESIGN §7)
   int smoothing_iterations = 60;  ///< most sweeps of smoothing (it stops when no node is due)
   /// threads of split and fill planning and of smoothing, >= 0 (0: hardware_concurrency); the
   /// same mesh for any

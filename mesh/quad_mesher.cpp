@@ -330,28 +330,6 @@ bool edges_resolvable(const Dcel& dcel) {
   return true;
 }
 
-Dcel build_dcel_once(const geometry::Polygon& polygon, const MeshOptions& options,
-                     StageTimes* times, const StageCallback& on_stage,
-                     const StageObserver& observer, bool& layered);
-
-/// The pipeline up to the finished DCEL, under the caller's deadline. Where the boundary layers
-/// left a place that the later stages could fill only with nodes a rounding apart (a campaign's
-/// thin hole in a dense ellipse: two nodes 4e-10 apart), the polygon is meshed again without
-/// them (the discarded run's time is reported as "discarded_layered_run").
-Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, StageTimes* times,
-                const StageCallback& on_stage, const StageObserver& observer) {
-  bool layered = false;
-  Dcel dcel = build_dcel_once(polygon, options, times, on_stage, observer, layered);
-  if (!layered || edges_resolvable(dcel)) return dcel;
-  MeshOptions plain = options;
-  plain.layers = false;
-  const double discarded = times ? times->total() : 0.0;
-  if (times) times->stages.clear();
-  Dcel again = build_dcel_once(polygon, plain, times, on_stage, observer, layered);
-  if (times) times->stages.emplace_back("discarded_layered_run", discarded);
-  return again;
-}
-
 /// One run of the pipeline; `layered` says whether the boundary layers built any layer.
 Dcel build_dcel_once(const geometry::Polygon& polygon, const MeshOptions& options,
                      StageTimes* times, const StageCallback& on_stage,
@@ -375,6 +353,24 @@ Dcel build_dcel_once(const geometry::Polygon& polygon, const MeshOptions& option
     stage(times, on_stage, observer, dcel, "smooth",
           [&] { smooth(dcel, options.smoothing_iterations, options.threads); });
   return dcel;
+}
+
+/// The pipeline up to the finished DCEL, under the caller's deadline. Where the boundary layers
+/// left a place that the later stages could fill only with nodes a rounding apart (a campaign's
+/// thin hole in a dense ellipse: two nodes 4e-10 apart), the polygon is meshed again without
+/// them (the discarded run's time is reported as "discarded_layered_run").
+Dcel build_dcel(const geometry::Polygon& polygon, const MeshOptions& options, StageTimes* times,
+                const StageCallback& on_stage, const StageObserver& observer) {
+  bool layered = false;
+  Dcel dcel = build_dcel_once(polygon, options, times, on_stage, observer, layered);
+  if (!layered || edges_resolvable(dcel)) return dcel;
+  MeshOptions plain = options;
+  plain.layers = false;
+  const double discarded = times ? times->total() : 0.0;
+  if (times) times->stages.clear();
+  Dcel again = build_dcel_once(polygon, plain, times, on_stage, observer, layered);
+  if (times) times->stages.emplace_back("discarded_layered_run", discarded);
+  return again;
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ Dcel boundary_dcel(const geometry::Polygon& p, double a) {
   return make_boundary_dcel(p, plan_boundary(p, a));
 }
 
-/// Whether every bounded face but `except` is a strictly convex quad (exact orientations).
+/// The number of bounded faces that are strictly convex quads (exact orientations).
 std::uint32_t strictly_convex_quads(const Dcel& d) {
   std::uint32_t count = 0;
   for (std::uint32_t k = 0; k < d.face_capacity(); ++k) {
@@ -122,13 +122,18 @@ TEST(AddBoundaryLayers, ADenseHoleGetsLayersOfConvexQuads) {
   EXPECT_EQ(after.input_vertices, before.input_vertices);
 }
 
-TEST(AddBoundaryLayers, TheMeshIsFarBetterForThem) {
+/// The quality of the whole mesh at size a, with the layers or without (one thread).
+QualityReport quality_of(const geometry::Polygon& p, double a, bool layers) {
   MeshOptions options;
-  options.size = 0.5;
+  options.size = a;
   options.threads = 1;
-  const QualityReport with = mesh_quality(mesh_polygon(dense_hole(), options).mesh);
-  options.layers = false;
-  const QualityReport without = mesh_quality(mesh_polygon(dense_hole(), options).mesh);
+  options.layers = layers;
+  return mesh_quality(mesh_polygon(p, options).mesh);
+}
+
+TEST(AddBoundaryLayers, TheMeshIsFarBetterForThem) {
+  const QualityReport with = quality_of(dense_hole(), 0.5, true);
+  const QualityReport without = quality_of(dense_hole(), 0.5, false);
   EXPECT_EQ(with.invalid, 0u);
   EXPECT_EQ(without.invalid, 0u);
   // Golden figures, with layers and without.
@@ -168,12 +173,8 @@ TEST(AddBoundaryLayers, AnOuterRingWithCornersOnlyWhenMuchFinerThanA) {
   EXPECT_EQ(s.rings, 1u);
   EXPECT_GE(s.layers, 1u);
   EXPECT_EQ(strictly_convex_quads(d), s.quads);
-  MeshOptions options;
-  options.size = 0.2;
-  options.threads = 1;
-  const QualityReport with = mesh_quality(mesh_polygon(p, options).mesh);
-  options.layers = false;
-  const QualityReport without = mesh_quality(mesh_polygon(p, options).mesh);
+  const QualityReport with = quality_of(p, 0.2, true);
+  const QualityReport without = quality_of(p, 0.2, false);
   EXPECT_EQ(with.invalid, 0u);
   // Golden: min, p01 and mean with the layers and without.
   EXPECT_NEAR(with.scaled_jacobian.min, 0.5583, 1e-4);
@@ -187,9 +188,10 @@ TEST(AddBoundaryLayers, AnOuterRingWithCornersOnlyWhenMuchFinerThanA) {
 TEST(AddBoundaryLayers, ASquareLakeWithGradedSidesKeepsItsGrid) {
   // A campaign input: a square lake of 296 vertices, 5 to 8 times finer than a = 0.01, whose
   // corners keep it out of the layers; the mesh is the perfect grid it was.
-  const auto p = geometry::validate(geometry::read_polygon(std::string(QUADRA_TEST_SOURCE_DIR) +
-                                                           "/data/good/square_lake_graded.poly.txt"))
-                     .polygon;
+  const auto p =
+      geometry::validate(geometry::read_polygon(std::string(QUADRA_TEST_SOURCE_DIR) +
+                                                "/data/good/square_lake_graded.poly.txt"))
+          .polygon;
   MeshOptions options;
   options.size = 0.01;
   const QualityReport q = mesh_quality(mesh_polygon(p, options).mesh);
